@@ -1,0 +1,253 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Description
+    Wall correction gamma(eps): end values, gamma' against finite
+    differences, the table against its reference, and the exact gamma
+    against an independent brute-force integral of W over the half-line,
+    half-plane and half-space (in polar/spherical coordinates).
+
+\*---------------------------------------------------------------------------*/
+
+#include "testHelpers.H"
+#include "sphKernel.H"
+#include "wallCorrection.H"
+#include "gaussLegendre.H"
+#include "mathematicalConstants.H"
+
+using namespace Foam;
+using namespace vhSPHTest;
+
+namespace
+{
+
+//- Brute force: integral of W (h = 1) over the points at signed distance
+//  > -eps along the normal, i.e. the fluid side of a wall at distance eps.
+//  Radial integral of W times the measure of the admitted directions.
+scalar bruteForceGamma(const sphKernel& k, const scalar eps)
+{
+    using constant::mathematical::pi;
+    const gaussLegendre rule(32);
+    const label d = k.dim();
+
+    if (d == 1)
+    {
+        // int_{-eps}^{2} W(|s|) ds
+        auto W = [&](const scalar s) { return k.W(mag(s), 1); };
+        const scalar a = max(-eps, scalar(-2));
+        scalar sum = 0;
+        // split at the kinks s = -1, 0, 1
+        scalarList cuts({a, -1, 0, 1, 2});
+        for (label i = 0; i + 1 < cuts.size(); ++i)
+        {
+            const scalar lo = max(cuts[i], a);
+            const scalar hi = cuts[i + 1];
+            if (hi > lo) sum += rule.integrate(W, lo, hi, 8);
+        }
+        return sum;
+    }
+
+    // Measure of the directions with r cos(theta) > -eps, for r > eps >= 0:
+    //   d = 2: pi + 2 arcsin(eps/r);   d = 3: 2 pi (1 + eps/r)
+    auto measure = [&](const scalar r)
+    {
+        if (r <= eps) return d == 2 ? 2*pi : 4*pi;
+        return d == 2 ? pi + 2*std::asin(eps/r) : 2*pi*(1 + eps/r);
+    };
+    auto integrand = [&](const scalar r)
+    {
+        return k.W(r, 1)*(d == 2 ? r : r*r)*measure(r);
+    };
+
+    // Split at r = eps (where the measure has a kink or square-root
+    // behaviour) and r = 1; substitute r = lo + (hi - lo) u^2 on the pieces
+    // that start at eps, which removes the square root in 2-D.
+    scalarList cuts({0, 1, 2});
+    if (eps > 0 && eps < 2) cuts = eps < 1 ? scalarList({0, eps, 1, 2})
+                                           : scalarList({0, 1, eps, 2});
+    scalar sum = 0;
+    for (label i = 0; i + 1 < cuts.size(); ++i)
+    {
+        const scalar lo = cuts[i];
+        const scalar hi = cuts[i + 1];
+        auto mapped = [&](const scalar u)
+        {
+            return integrand(lo + (hi - lo)*u*u)*2*(hi - lo)*u;
+        };
+        sum += rule.integrate(mapped, 0, 1, 16);
+    }
+    return sum;
+}
+
+} // End anonymous namespace
+
+
+TEST_CASE("gamma(0) = 1/2 and gamma(eps >= 2) = 1 for every kernel", "[wallCorrection]")
+{
+    const dictionary dict(makeDict("wallCorrection exact;"));
+    for (const word& name : kernelNames())
+    {
+        for (label d = 1; d <= 3; ++d)
+        {
+            autoPtr<sphKernel> k = sphKernel::New(name, d);
+            autoPtr<wallCorrection> wc = wallCorrection::New(dict, *k);
+            INFO(name << " d=" << d);
+            CHECK(std::abs(wc->gamma(0) - 0.5) < 1e-15);
+            CHECK(wc->gamma(2) == 1);
+            CHECK(wc->gamma(2.5) == 1);
+            CHECK(wc->gammaPrime(2.5) == 0);
+            CHECK(std::abs(wc->gamma(2 - 1e-9) - 1) < 1e-12);
+            // behind the wall: gamma(-eps) = 1 - gamma(eps)
+            CHECK(std::abs(wc->gamma(-0.3) + wc->gamma(0.3) - 1) < 1e-15);
+            CHECK(wc->gamma(-2.5) == 0);
+
+            // gamma'(eps) integrates to 1/2 and is the kernel's plane
+            // integral at eps = 0 (positive, decreasing to 0 at 2)
+            scalar prev = wc->gammaPrime(0);
+            CHECK(prev > 0);
+            for (scalar eps = 0.01; eps < 2; eps += 0.01)
+            {
+                const scalar gp = wc->gammaPrime(eps);
+                CHECK(gp >= -1e-14);
+                CHECK(gp <= prev + 1e-12);
+                prev = gp;
+            }
+        }
+    }
+}
+
+
+TEST_CASE("gamma' agrees with finite differences of gamma", "[wallCorrection]")
+{
+    for (const word& model : {word("exact"), word("paperFit")})
+    {
+        const dictionary dict(makeDict("wallCorrection " + model + ";"));
+        for (const word& name : kernelNames())
+        {
+            for (label d = 1; d <= 3; ++d)
+            {
+                if (model == "paperFit" && d != 2) continue;
+                autoPtr<sphKernel> k = sphKernel::New(name, d);
+                autoPtr<wallCorrection> wc = wallCorrection::New(dict, *k);
+                for (scalar eps = -1.9; eps < 1.99; eps += 0.0731)
+                {
+                    const scalar de = 1e-6;
+                    const scalar fd =
+                        (wc->gamma(eps + de) - wc->gamma(eps - de))/(2*de);
+                    INFO(model << " " << name << " d=" << d << " eps=" << eps);
+                    CHECK(relDiff(wc->gammaPrime(eps), fd, 1e-3) < 1e-6);
+                }
+            }
+        }
+    }
+}
+
+
+TEST_CASE("the table reproduces its reference gamma and gamma'", "[wallCorrection]")
+{
+    for (const word& model : {word("exact"), word("paperFit")})
+    {
+        const dictionary dict(makeDict("wallCorrection " + model + ";"));
+        for (const word& name : kernelNames())
+        {
+            for (label d = 1; d <= 3; ++d)
+            {
+                if (model == "paperFit" && d != 2) continue;
+                autoPtr<sphKernel> k = sphKernel::New(name, d);
+                autoPtr<wallCorrection> wc = wallCorrection::New(dict, *k);
+                scalar maxErr = 0, maxErrPrime = 0;
+                for (scalar eps = 0; eps <= 2; eps += 0.00377)
+                {
+                    scalar g, gp;
+                    wc->reference(eps, g, gp);
+                    maxErr = max(maxErr, mag(wc->gamma(eps) - g));
+                    maxErrPrime = max(maxErrPrime, mag(wc->gammaPrime(eps) - gp));
+                }
+                INFO(model << " " << name << " d=" << d);
+                CHECK(maxErr < 1e-12);
+                CHECK(maxErrPrime < 1e-8);
+            }
+        }
+    }
+}
+
+
+TEST_CASE("exact gamma equals a brute-force half-space integral of W", "[wallCorrection]")
+{
+    const dictionary dict(makeDict("wallCorrection exact;"));
+    for (const word& name : kernelNames())
+    {
+        for (label d = 1; d <= 3; ++d)
+        {
+            autoPtr<sphKernel> k = sphKernel::New(name, d);
+            autoPtr<wallCorrection> wc = wallCorrection::New(dict, *k);
+            scalar maxErr = 0;
+            for (scalar eps = 0; eps < 2.05; eps += 0.0625)
+            {
+                maxErr = max(maxErr, mag(wc->gamma(eps) - bruteForceGamma(*k, eps)));
+            }
+            INFO(name << " d=" << d << " max |gamma - brute force| = " << maxErr);
+            CHECK(maxErr < 1e-8);
+        }
+    }
+}
+
+
+TEST_CASE("the paper's table of gamma for 2-D kernels is reproduced", "[wallCorrection]")
+{
+    // ../shared/notes/paper-reading.md: gamma'(0) and gamma(1)
+    const dictionary dict(makeDict("wallCorrection exact;"));
+    autoPtr<sphKernel> cubic = sphKernel::New("cubicSpline", 2);
+    autoPtr<wallCorrection> wcCubic = wallCorrection::New(dict, *cubic);
+    CHECK(std::abs(wcCubic->gammaPrime(0) - 0.6821) < 1e-4);
+    CHECK(std::abs(wcCubic->gamma(1) - 0.9626) < 1e-4);
+
+    autoPtr<sphKernel> wendland = sphKernel::New("wendlandC2", 2);
+    autoPtr<wallCorrection> wcW = wallCorrection::New(dict, *wendland);
+    CHECK(std::abs(wcW->gammaPrime(0) - 0.7427) < 1e-4);
+    CHECK(std::abs(wcW->gamma(1) - 0.9715) < 1e-4);
+
+    const dictionary fitDict(makeDict("wallCorrection paperFit;"));
+    autoPtr<wallCorrection> fit = wallCorrection::New(fitDict, *cubic);
+    CHECK(std::abs(fit->gammaPrime(0) - 1.1748) < 1e-4);
+    CHECK(std::abs(fit->gamma(1) - 0.9906) < 1e-4);
+
+    // Report (not assert) how far the fit is from the cubic spline's gamma
+    scalar maxDiff = 0, atEps = 0, maxDiffPrime = 0;
+    for (scalar eps = 0; eps <= 2; eps += 0.001)
+    {
+        const scalar diff = mag(fit->gamma(eps) - wcCubic->gamma(eps));
+        if (diff > maxDiff)
+        {
+            maxDiff = diff;
+            atEps = eps;
+        }
+        maxDiffPrime =
+            max(maxDiffPrime, mag(fit->gammaPrime(eps) - wcCubic->gammaPrime(eps)));
+    }
+    WARN("fit (50) vs exact 2-D cubic-spline gamma: max |difference| = "
+        << maxDiff << " at eps = " << atEps
+        << "; max |difference of gamma'| = " << maxDiffPrime);
+}
+
+
+TEST_CASE("wall correction input errors are fatal", "[wallCorrection][input]")
+{
+    autoPtr<sphKernel> k1 = sphKernel::New("cubicSpline", 1);
+    CHECK_THROWS_AS
+    (
+        wallCorrection::New(makeDict("wallCorrection paperFit;"), *k1),
+        Foam::error
+    );
+    autoPtr<sphKernel> k2 = sphKernel::New("cubicSpline", 2);
+    CHECK_THROWS_AS
+    (
+        wallCorrection::New(makeDict("wallCorrection exactly;"), *k2),
+        Foam::error
+    );
+}
+
+
+// ************************************************************************* //

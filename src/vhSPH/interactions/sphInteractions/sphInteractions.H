@@ -1,0 +1,181 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Class
+    Foam::sphInteractions
+
+Description
+    The particle-pair loops of the method, one virtual call per loop:
+      - solveDensity     density by Newton-Raphson with h = h(rho)
+                         (eqs. 51-58, beta of eq. 24 corrected), or the
+                         plain sum with constant h (standard SPH)
+      - internalForces   -T_I/m_I of eq. (41) with the wall contact force
+                         (42), and the density rate (25)
+      - newtonianViscosity  -T_vis/m from the dissipative potential
+                         (43)-(48) with linearly consistent (corrected)
+                         gradients
+      - artificialViscosity Monaghan (1992) pair viscosity (not from the
+                         paper), for bores and shocks
+
+    Created by the kernel (sphKernel::newInteractions); the implementation
+    sphInteractionsImpl<Shape> is a template on the kernel shape and
+    dimension, so that the kernel is inlined in every loop.
+
+SourceFiles
+    sphInteractions.C
+    sphInteractionsImpl.H
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef vhSPH_sphInteractions_H
+#define vhSPH_sphInteractions_H
+
+#include "sphCloud.H"
+#include "neighbourSearch.H"
+#include "wallContacts.H"
+#include "wallCorrection.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- Controls of the density solution
+struct densityControls
+{
+    //- Variable h (the paper) or constant h (standard SPH)
+    bool variableH = true;
+
+    //- Relative residual |R|/rho to reach (eq. 58)
+    scalar tolerance = 1e-13;
+
+    //- Largest number of Newton-Raphson iterations
+    label maxIterations = 25;
+};
+
+
+//- What one density solution did
+struct densityStatistics
+{
+    //- Newton-Raphson corrections, summed over particles
+    label totalIterations = 0;
+
+    //- Largest number of corrections of a particle
+    label maxIterations = 0;
+
+    //- Particles that did not reach the tolerance
+    label nUnconverged = 0;
+
+    //- One of them (or -1), with its residual
+    label firstUnconverged = -1;
+    scalar worstResidual = 0;
+
+    //- Particles whose kernel grew past the search radius
+    label nOutOfReach = 0;
+
+    //- Particles with a non-positive or non-finite result
+    label nInvalid = 0;
+    label firstInvalid = -1;
+};
+
+
+/*---------------------------------------------------------------------------*\
+                       Class sphInteractions Declaration
+\*---------------------------------------------------------------------------*/
+
+class sphInteractions
+{
+public:
+
+    //- Runtime type information
+    TypeName("sphInteractions");
+
+
+    // Constructors
+
+        sphInteractions() = default;
+
+
+    //- Destructor
+    virtual ~sphInteractions() = default;
+
+
+    // Member Functions
+
+        //- Number of space dimensions
+        virtual label dim() const = 0;
+
+        //- Solve the density of every particle, starting from the current
+        //- cloud.density; sets density, smoothingLength, beta, wallGamma,
+        //- nNeighbours, densityIterations.  searchRadius: the radii the
+        //- lists were built with (variable h is checked against them).
+        virtual densityStatistics solveDensity
+        (
+            sphCloud& cloud,
+            const neighbourSearch& neighbours,
+            const wallContacts& contacts,
+            const wallCorrection& correction,
+            const densityControls& controls,
+            const scalarField& searchRadius
+        ) const = 0;
+
+        //- Acceleration from the internal and wall forces, -T_I/m_I
+        //- (eqs. 41-42), set into accel; density rate (25) into rhoDot.
+        //- Needs pressure and beta in the cloud.
+        virtual void internalForces
+        (
+            const sphCloud& cloud,
+            const neighbourSearch& neighbours,
+            const wallContacts& contacts,
+            const wallCorrection& correction,
+            vectorField& accel,
+            scalarField& rhoDot
+        ) const = 0;
+
+        //- Add -T_vis/m of a Newtonian fluid of kinematic viscosity nu,
+        //- for the velocities U, to accel.  Returns the dissipation rate
+        //- 2 pi_dis = sum_I v_I . T_vis_I >= 0.
+        virtual scalar newtonianViscosity
+        (
+            const sphCloud& cloud,
+            const neighbourSearch& neighbours,
+            const scalar nu,
+            const vectorField& U,
+            vectorField& accel
+        ) const = 0;
+
+        //- Add Monaghan's artificial viscosity (alpha, beta) for the
+        //- velocities U to accel.  Returns the dissipation rate.
+        virtual scalar artificialViscosity
+        (
+            const sphCloud& cloud,
+            const neighbourSearch& neighbours,
+            const scalar alpha,
+            const scalar beta,
+            const vectorField& U,
+            vectorField& accel
+        ) const = 0;
+
+        //- Dissipative potential pi_dis = sum m nu d':d' for velocities U
+        //- (for tests of T_vis = d pi_dis/d v)
+        virtual scalar dissipativePotential
+        (
+            const sphCloud& cloud,
+            const neighbourSearch& neighbours,
+            const scalar nu,
+            const vectorField& U
+        ) const = 0;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,657 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Class
+    Foam::sphInteractionsImpl
+
+Description
+    The pair loops of sphInteractions for one kernel shape in its dimension
+    (Shape = kernelShapes::cubicSpline<2>, ...).  Every loop is over
+    particles I (in parallel) and their neighbours J, writes only data of I,
+    and sums in the order of the neighbour lists, so results do not depend
+    on the number of threads.
+
+    Notation: d = x_J - x_I (minimum image), r = |d|,
+    w_IJ = (dW/dr)/r (r, h_I), Q_I = beta_I p_I/rho_I^2.
+
+SourceFiles
+    sphInteractionsImpl.H
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef vhSPH_sphInteractionsImpl_H
+#define vhSPH_sphInteractionsImpl_H
+
+#include "sphInteractions.H"
+#include "kernelShapes.H"
+#include <Eigen/Dense>
+#include <vector>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                    Class sphInteractionsImpl Declaration
+\*---------------------------------------------------------------------------*/
+
+template<class Shape>
+class sphInteractionsImpl
+:
+    public sphInteractions
+{
+    // Private Typedefs
+
+        static constexpr int Dim = Shape::dim;
+        typedef kernelShapes::kernelFunctions<Shape> K;
+        typedef Eigen::Matrix<scalar, Dim, Dim> Matrix;
+        typedef Eigen::Matrix<scalar, Dim, 1> Vector;
+
+
+    // Private Member Functions
+
+        //- Separation x_J - x_I in the first Dim directions (minimum image)
+        static inline vector separation
+        (
+            const point& xj,
+            const point& xi,
+            const periodicBox& periodic
+        )
+        {
+            vector d(xj.x() - xi.x(), 0, 0);
+            if (Dim > 1) d.y() = xj.y() - xi.y();
+            if (Dim > 2) d.z() = xj.z() - xi.z();
+            periodic.wrap(d);
+            return d;
+        }
+
+        static inline scalar magSqr(const vector& d)
+        {
+            scalar r2 = d.x()*d.x();
+            if (Dim > 1) r2 += d.y()*d.y();
+            if (Dim > 2) r2 += d.z()*d.z();
+            return r2;
+        }
+
+        static inline Vector toEigen(const vector& v)
+        {
+            Vector e;
+            for (int k = 0; k < Dim; ++k) e(k) = v[k];
+            return e;
+        }
+
+        //- h = (hConstant/rho)^(1/d)  (eq. 9)
+        static inline scalar smoothingLength(const scalar C, const scalar rho)
+        {
+            const scalar ratio = C/rho;
+            return Dim == 1 ? ratio : Dim == 2 ? std::sqrt(ratio) : std::cbrt(ratio);
+        }
+
+        //- Corrected-gradient matrix B_I = M_I^-1 and viscous stress term
+        //- S_I = 2 m_I nu d'_I of every particle (eqs. 44-47)
+        void viscousStress
+        (
+            const sphCloud& cloud,
+            const neighbourSearch& neighbours,
+            const scalar nu,
+            const vectorField& U,
+            std::vector<Matrix>& B,
+            std::vector<Matrix>& S,
+            scalarField& potential
+        ) const;
+
+
+public:
+
+    // Constructors
+
+        sphInteractionsImpl() = default;
+
+
+    //- Destructor
+    virtual ~sphInteractionsImpl() = default;
+
+
+    // Member Functions
+
+        virtual label dim() const
+        {
+            return Dim;
+        }
+
+        virtual densityStatistics solveDensity
+        (
+            sphCloud& cloud,
+            const neighbourSearch& neighbours,
+            const wallContacts& contacts,
+            const wallCorrection& correction,
+            const densityControls& controls,
+            const scalarField& searchRadius
+        ) const;
+
+        virtual void internalForces
+        (
+            const sphCloud& cloud,
+            const neighbourSearch& neighbours,
+            const wallContacts& contacts,
+            const wallCorrection& correction,
+            vectorField& accel,
+            scalarField& rhoDot
+        ) const;
+
+        virtual scalar newtonianViscosity
+        (
+            const sphCloud& cloud,
+            const neighbourSearch& neighbours,
+            const scalar nu,
+            const vectorField& U,
+            vectorField& accel
+        ) const;
+
+        virtual scalar artificialViscosity
+        (
+            const sphCloud& cloud,
+            const neighbourSearch& neighbours,
+            const scalar alpha,
+            const scalar beta,
+            const vectorField& U,
+            vectorField& accel
+        ) const;
+
+        virtual scalar dissipativePotential
+        (
+            const sphCloud& cloud,
+            const neighbourSearch& neighbours,
+            const scalar nu,
+            const vectorField& U
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class Shape>
+Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
+(
+    sphCloud& cloud,
+    const neighbourSearch& neighbours,
+    const wallContacts& contacts,
+    const wallCorrection& correction,
+    const densityControls& controls,
+    const scalarField& searchRadius
+) const
+{
+    const label n = cloud.size();
+    const vectorField& x = cloud.position;
+    const scalarField& m = cloud.mass;
+    const periodicBox& periodic = neighbours.periodic();
+
+    scalarField& rho = cloud.density;
+    scalarField& h = cloud.smoothingLength;
+    const scalarField& C = cloud.hConstant;
+
+    // Relative residual left at each particle
+    scalarField residual(n, Zero);
+
+    const scalar f0 = Shape::f(0);
+    const bool variableH = controls.variableH;
+    const scalar tol = controls.tolerance;
+    const label maxIter = controls.maxIterations;
+
+    neighbours.forAllParticles
+    (
+        [&](const label i, const label* nbrs, const label nNbrs)
+        {
+            const point xi = x[i];
+            scalar rhoi = rho[i];
+            scalar hi = variableH ? smoothingLength(C[i], rhoi) : h[i];
+            scalar S = 0, alpha = 0, Gamma = 1, hdGammadh = 0;
+            label iter = 0;
+            label count = 0;
+
+            for (;;)
+            {
+                const scalar invH = 1/hi;
+                const scalar support2 = 4*hi*hi;
+
+                // Sum of m W and of -m r dW/dr (eqs. 6, 21), self included
+                scalar sumF = m[i]*f0;
+                scalar sumRdF = 0;
+                count = 0;
+                for (label k = 0; k < nNbrs; ++k)
+                {
+                    const label j = nbrs[k];
+                    const scalar r2 = magSqr(separation(x[j], xi, periodic));
+                    if (r2 < support2)
+                    {
+                        const scalar r = std::sqrt(r2);
+                        scalar f, df;
+                        Shape::fdf(r*invH, f, df);
+                        sumF += m[j]*f;
+                        sumRdF += m[j]*r*df;
+                        ++count;
+                    }
+                }
+                const scalar sigmaHd = Shape::sigma()*K::powDim(invH);
+                S = sigmaHd*sumF;
+                alpha = -sigmaHd*invH*sumRdF;
+
+                contacts.gamma(correction, i, invH, Gamma, hdGammadh);
+
+                if (!variableH)
+                {
+                    rhoi = S/Gamma;
+                    residual[i] = 0;
+                    break;
+                }
+
+                // Residual (51) and convergence (58)
+                const scalar R = Gamma*rhoi - S;
+                residual[i] = mag(R)/rhoi;
+                if (residual[i] <= tol || iter >= maxIter)
+                {
+                    break;
+                }
+
+                // Newton-Raphson (53) with dR/drho of (55)
+                const scalar dRdrho =
+                    -hdGammadh/Dim + alpha/(rhoi*Dim) + Gamma - S/rhoi;
+                scalar rhoNew = rhoi - R/dRdrho;
+
+                // Safeguard: at most a factor of 2 per iteration
+                if (!(rhoNew > 0.5*rhoi)) rhoNew = 0.5*rhoi;
+                if (!(rhoNew < 2*rhoi)) rhoNew = 2*rhoi;
+
+                rhoi = rhoNew;
+                hi = smoothingLength(C[i], rhoi);
+                ++iter;
+            }
+
+            rho[i] = rhoi;
+            h[i] = hi;
+            cloud.wallGamma[i] = Gamma;
+            cloud.nNeighbours[i] = count;
+            cloud.densityIterations[i] = iter;
+
+            // beta (eq. 24 with y gamma'/h as in (55)); 1/Gamma for constant h
+            cloud.beta[i] =
+                variableH
+              ? 1/(-hdGammadh/Dim + alpha/(rhoi*Dim))
+              : 1/Gamma;
+        }
+    );
+
+    // Statistics, in particle order
+    densityStatistics stats;
+    for (label i = 0; i < n; ++i)
+    {
+        const label iter = cloud.densityIterations[i];
+        stats.totalIterations += iter;
+        stats.maxIterations = max(stats.maxIterations, iter);
+
+        if (variableH && !(residual[i] <= tol))
+        {
+            if (stats.nUnconverged == 0 || residual[i] > stats.worstResidual)
+            {
+                stats.firstUnconverged = i;
+                stats.worstResidual = residual[i];
+            }
+            ++stats.nUnconverged;
+        }
+        if (!(rho[i] > 0) || !std::isfinite(rho[i]) || !std::isfinite(cloud.beta[i]))
+        {
+            if (stats.nInvalid == 0)
+            {
+                stats.firstInvalid = i;
+            }
+            ++stats.nInvalid;
+        }
+        if (variableH && 2*h[i] > searchRadius[i]*(1 + 1e-12))
+        {
+            ++stats.nOutOfReach;
+        }
+    }
+
+    return stats;
+}
+
+
+template<class Shape>
+void Foam::sphInteractionsImpl<Shape>::internalForces
+(
+    const sphCloud& cloud,
+    const neighbourSearch& neighbours,
+    const wallContacts& contacts,
+    const wallCorrection& correction,
+    vectorField& accel,
+    scalarField& rhoDot
+) const
+{
+    const label n = cloud.size();
+    const vectorField& x = cloud.position;
+    const vectorField& v = cloud.velocity;
+    const scalarField& m = cloud.mass;
+    const scalarField& rho = cloud.density;
+    const scalarField& h = cloud.smoothingLength;
+    const periodicBox& periodic = neighbours.periodic();
+
+    accel.setSize(n);
+    rhoDot.setSize(n);
+
+    // Q = beta p/rho^2 and 1/h
+    scalarField Q(n);
+    scalarField invH(n);
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        Q[i] = cloud.beta[i]*cloud.pressure[i]/(rho[i]*rho[i]);
+        invH[i] = 1/h[i];
+    }
+
+    neighbours.forAllParticles
+    (
+        [&](const label i, const label* nbrs, const label nNbrs)
+        {
+            const point xi = x[i];
+            const vector vi = v[i];
+            const scalar invHi = invH[i];
+            const scalar Qi = Q[i];
+            const scalar support2i = 4*h[i]*h[i];
+
+            vector a(Zero);
+            scalar divergence = 0;
+
+            for (label k = 0; k < nNbrs; ++k)
+            {
+                const label j = nbrs[k];
+                const vector d = separation(x[j], xi, periodic);
+                const scalar r2 = magSqr(d);
+                const scalar support2j = 4*h[j]*h[j];
+                if (r2 >= support2i && r2 >= support2j)
+                {
+                    continue;
+                }
+                const scalar r = std::sqrt(r2);
+                const scalar wij = r2 < support2i ? K::dWdrOverR(r, invHi) : 0;
+                const scalar wji = r2 < support2j ? K::dWdrOverR(r, invH[j]) : 0;
+
+                // eq. (41): -T_I/m_I = sum_J m_J (Q_J w_JI + Q_I w_IJ) d
+                a += (m[j]*(Q[j]*wji + Qi*wij))*d;
+
+                // eq. (25): sum_J m_J grad W_I(x_J) . (v_J - v_I)
+                divergence += m[j]*wij*(d & (v[j] - vi));
+            }
+
+            // Wall contact force (42): +Q_I rho_I grad Gamma, along n
+            const vector gradGamma = contacts.gradGamma(correction, i, invHi);
+            a += (Qi*rho[i])*gradGamma;
+
+            accel[i] = a;
+            rhoDot[i] = cloud.beta[i]*(divergence - rho[i]*(gradGamma & vi));
+        }
+    );
+}
+
+
+template<class Shape>
+void Foam::sphInteractionsImpl<Shape>::viscousStress
+(
+    const sphCloud& cloud,
+    const neighbourSearch& neighbours,
+    const scalar nu,
+    const vectorField& U,
+    std::vector<Matrix>& B,
+    std::vector<Matrix>& S,
+    scalarField& potential
+) const
+{
+    const label n = cloud.size();
+    const vectorField& x = cloud.position;
+    const scalarField& m = cloud.mass;
+    const scalarField& rho = cloud.density;
+    const scalarField& h = cloud.smoothingLength;
+    const periodicBox& periodic = neighbours.periodic();
+
+    B.resize(n);
+    S.resize(n);
+    potential.setSize(n);
+
+    neighbours.forAllParticles
+    (
+        [&](const label i, const label* nbrs, const label nNbrs)
+        {
+            const point xi = x[i];
+            const Vector vi = toEigen(U[i]);
+            const scalar invHi = 1/h[i];
+            const scalar support2 = 4*h[i]*h[i];
+
+            // M_I = sum V_J d (x) grad_I W = -sum V_J w_IJ d (x) d
+            // L_I = sum V_J (v_J - v_I) (x) grad_I W
+            Matrix M = Matrix::Zero();
+            Matrix L = Matrix::Zero();
+            for (label k = 0; k < nNbrs; ++k)
+            {
+                const label j = nbrs[k];
+                const vector d = separation(x[j], xi, periodic);
+                const scalar r2 = magSqr(d);
+                if (r2 >= support2)
+                {
+                    continue;
+                }
+                const scalar Vw =
+                    (m[j]/rho[j])*K::dWdrOverR(std::sqrt(r2), invHi);
+                const Vector de = toEigen(d);
+                M.noalias() -= Vw*(de*de.transpose());
+                L.noalias() -= Vw*((toEigen(U[j]) - vi)*de.transpose());
+            }
+
+            // Linear consistency: B = M^-1 where M is well conditioned
+            Matrix Bi = Matrix::Identity();
+            const scalar trace = M.trace();
+            if (trace > 0)
+            {
+                const scalar det = M.determinant();
+                const scalar scale = std::pow(trace/Dim, scalar(Dim));
+                if (det > 1e-3*scale)
+                {
+                    Bi = M.inverse();
+                }
+            }
+
+            const Matrix gradU = L*Bi;
+            Matrix D = 0.5*(gradU + gradU.transpose());
+            D.diagonal().array() -= D.trace()/Dim;
+
+            B[i] = Bi;
+            S[i] = (2*m[i]*nu)*D;                   // S = m d psi/d d
+            potential[i] = m[i]*nu*(D.array()*D.array()).sum();  // (45)
+        }
+    );
+}
+
+
+template<class Shape>
+Foam::scalar Foam::sphInteractionsImpl<Shape>::newtonianViscosity
+(
+    const sphCloud& cloud,
+    const neighbourSearch& neighbours,
+    const scalar nu,
+    const vectorField& U,
+    vectorField& accel
+) const
+{
+    const label n = cloud.size();
+    const vectorField& x = cloud.position;
+    const scalarField& m = cloud.mass;
+    const scalarField& rho = cloud.density;
+    const scalarField& h = cloud.smoothingLength;
+    const periodicBox& periodic = neighbours.periodic();
+
+    std::vector<Matrix> B, S;
+    scalarField potential;
+    viscousStress(cloud, neighbours, nu, U, B, S, potential);
+
+    neighbours.forAllParticles
+    (
+        [&](const label i, const label* nbrs, const label nNbrs)
+        {
+            const point xi = x[i];
+            const scalar invHi = 1/h[i];
+            const scalar support2i = 4*h[i]*h[i];
+            const scalar Vi = m[i]/rho[i];
+            const Matrix SBi = S[i]*B[i];
+
+            // T_vis_I = sum_J S_J g_JI - S_I g_IJ, with
+            // g_IJ = -V_J w_IJ B_I d and g_JI = V_I w_JI B_J d
+            Vector T = Vector::Zero();
+            for (label k = 0; k < nNbrs; ++k)
+            {
+                const label j = nbrs[k];
+                const vector d = separation(x[j], xi, periodic);
+                const scalar r2 = magSqr(d);
+                const scalar support2j = 4*h[j]*h[j];
+                if (r2 >= support2i && r2 >= support2j)
+                {
+                    continue;
+                }
+                const scalar r = std::sqrt(r2);
+                const Vector de = toEigen(d);
+                if (r2 < support2j)
+                {
+                    const scalar wji = K::dWdrOverR(r, 1/h[j]);
+                    T.noalias() += (Vi*wji)*(S[j]*(B[j]*de));
+                }
+                if (r2 < support2i)
+                {
+                    const scalar wij = K::dWdrOverR(r, invHi);
+                    T.noalias() += ((m[j]/rho[j])*wij)*(SBi*de);
+                }
+            }
+
+            for (int k = 0; k < Dim; ++k)
+            {
+                accel[i][k] -= T(k)/m[i];
+            }
+        }
+    );
+
+    // 2 pi_dis = sum v . T_vis  (Euler: pi_dis is quadratic in v)
+    scalar sum = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        sum += potential[i];
+    }
+    return 2*sum;
+}
+
+
+template<class Shape>
+Foam::scalar Foam::sphInteractionsImpl<Shape>::dissipativePotential
+(
+    const sphCloud& cloud,
+    const neighbourSearch& neighbours,
+    const scalar nu,
+    const vectorField& U
+) const
+{
+    std::vector<Matrix> B, S;
+    scalarField potential;
+    viscousStress(cloud, neighbours, nu, U, B, S, potential);
+
+    scalar sum = 0;
+    forAll(potential, i)
+    {
+        sum += potential[i];
+    }
+    return sum;
+}
+
+
+template<class Shape>
+Foam::scalar Foam::sphInteractionsImpl<Shape>::artificialViscosity
+(
+    const sphCloud& cloud,
+    const neighbourSearch& neighbours,
+    const scalar alpha,
+    const scalar beta,
+    const vectorField& U,
+    vectorField& accel
+) const
+{
+    const label n = cloud.size();
+    const vectorField& x = cloud.position;
+    const scalarField& m = cloud.mass;
+    const scalarField& rho = cloud.density;
+    const scalarField& h = cloud.smoothingLength;
+    const scalarField& c = cloud.soundSpeed;
+    const periodicBox& periodic = neighbours.periodic();
+
+    scalarField power(n, Zero);
+
+    neighbours.forAllParticles
+    (
+        [&](const label i, const label* nbrs, const label nNbrs)
+        {
+            const point xi = x[i];
+            const vector vi = U[i];
+            const scalar hi = h[i];
+            const scalar support2i = 4*hi*hi;
+
+            vector a(Zero);
+            for (label k = 0; k < nNbrs; ++k)
+            {
+                const label j = nbrs[k];
+                const vector d = separation(x[j], xi, periodic);
+                const scalar r2 = magSqr(d);
+                const scalar support2j = 4*h[j]*h[j];
+                if (r2 >= support2i && r2 >= support2j)
+                {
+                    continue;
+                }
+
+                // v_IJ . x_IJ = (v_I - v_J) . (x_I - x_J) = -(v_I - v_J) . d
+                const scalar vx = -((vi - U[j]) & d);
+                if (vx >= 0)
+                {
+                    continue;
+                }
+                const scalar r = std::sqrt(r2);
+                const scalar hBar = 0.5*(hi + h[j]);
+                const scalar mu = hBar*vx/(r2 + 0.01*hBar*hBar);
+                const scalar Pi =
+                    (-alpha*0.5*(c[i] + c[j])*mu + beta*mu*mu)
+                   /(0.5*(rho[i] + rho[j]));
+
+                const scalar wij = r2 < support2i ? K::dWdrOverR(r, 1/hi) : 0;
+                const scalar wji =
+                    r2 < support2j ? K::dWdrOverR(r, 1/h[j]) : 0;
+
+                // -m_J Pi_IJ grad_I Wbar, grad_I Wbar = -wBar d
+                a += (m[j]*Pi*0.5*(wij + wji))*d;
+            }
+            accel[i] += a;
+            power[i] = -m[i]*(vi & a);
+        }
+    );
+
+    scalar sum = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        sum += power[i];
+    }
+    return sum;
+}
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

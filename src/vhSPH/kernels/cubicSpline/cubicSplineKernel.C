@@ -1,0 +1,19 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Description
+    The cubicSpline kernel (kernelShapes::cubicSpline) in the sphKernel table, with its
+    pair-loop engines for 1, 2 and 3 dimensions.
+
+\*---------------------------------------------------------------------------*/
+
+#include "kernelModelTemplates.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+makeSphKernel(cubicSpline, "cubicSpline")
+
+
+// ************************************************************************* //

@@ -1,0 +1,258 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Class
+    Foam::neighbourSearch
+
+Description
+    Neighbour lists for particles of differing search radii R_I: J is a
+    neighbour of I when |x_I - x_J| < max(R_I, R_J), J != I, so the lists
+    are symmetric and serve both the gather sums of the density (r < 2h_I)
+    and the scatter terms of the forces (r < 2h_J).
+
+    A kd-tree over the particles (leaves of at most leafSize particles,
+    split at the median of the widest direction) stores in each node its
+    bounding box and its largest radius.  A leaf L visits a node N when the
+    boxes are closer than max(maxR_L, maxR_N), so the cost per particle stays
+    O(log N + neighbours) however much the radius varies across the cloud
+    (where a cell list sized by the largest radius does not).
+
+    Periodic directions use the minimum image; their lengths must exceed
+    twice the largest radius.
+
+    The tree order is a pure function of the particle positions and ids
+    (ties broken by id, leaves sorted by id), and the lists of each particle
+    are in tree order, so sums over neighbours do not depend on the order
+    particles are stored in or on the number of threads.
+
+    The lists are stored in tree order, in a fixed number of chunks (each
+    filled by one thread); loop over them with forAllParticles().
+
+SourceFiles
+    neighbourSearch.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef vhSPH_neighbourSearch_H
+#define vhSPH_neighbourSearch_H
+
+#include "vectorField.H"
+#include "labelField.H"
+#include "DynamicList.H"
+#include "boundBox.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                     Class periodicBox Declaration
+\*---------------------------------------------------------------------------*/
+
+//- Periodic directions: length L_k > 0 in a periodic direction, else 0
+struct periodicBox
+{
+    vector origin = Zero;
+    vector length = Zero;
+
+    bool any() const
+    {
+        return length.x() > 0 || length.y() > 0 || length.z() > 0;
+    }
+
+    //- Minimum-image separation, in place (no-op in non-periodic directions)
+    inline void wrap(vector& d) const
+    {
+        for (direction k = 0; k < 3; ++k)
+        {
+            const scalar L = length[k];
+            if (L > 0)
+            {
+                if (d[k] > 0.5*L) d[k] -= L;
+                else if (d[k] < -0.5*L) d[k] += L;
+            }
+        }
+    }
+
+    //- Put a point back into the box [origin, origin + length)
+    inline void wrapPoint(point& p) const
+    {
+        for (direction k = 0; k < 3; ++k)
+        {
+            const scalar L = length[k];
+            if (L > 0)
+            {
+                const scalar o = origin[k];
+                while (p[k] < o) p[k] += L;
+                while (p[k] >= o + L) p[k] -= L;
+            }
+        }
+    }
+};
+
+
+/*---------------------------------------------------------------------------*\
+                       Class neighbourSearch Declaration
+\*---------------------------------------------------------------------------*/
+
+class neighbourSearch
+{
+public:
+
+    //- Tree node
+    struct node
+    {
+        point bbMin;
+        point bbMax;
+        scalar maxRadius;
+        label begin;            //- Range in the tree order
+        label end;
+        label left;             //- Child nodes (-1 for a leaf)
+        label right;
+    };
+
+    //- Neighbour lists of a range of the tree order
+    struct chunk
+    {
+        label begin = 0;        //- Range in the tree order
+        label end = 0;
+        labelList offsets;      //- Size end - begin + 1
+        DynamicList<label> neighbours;
+    };
+
+
+private:
+
+    // Private Data
+
+        //- Number of space dimensions searched
+        const label dim_;
+
+        //- Largest number of particles in a leaf
+        const label leafSize_;
+
+        //- Periodic directions
+        periodicBox periodic_;
+
+        //- Particle index of each tree position
+        labelList order_;
+
+        //- Tree nodes; node 0 is the root
+        DynamicList<node> nodes_;
+
+        //- Leaves (node indices) in tree order
+        DynamicList<label> leaves_;
+
+        //- The lists
+        List<chunk> chunks_;
+
+        //- Total number of list entries
+        label nPairs_;
+
+
+    // Private Member Functions
+
+        //- Build the tree below a node, recursively
+        label buildNode
+        (
+            const vectorField& x,
+            const scalarField& radius,
+            const labelUList& ids,
+            const label begin,
+            const label end
+        );
+
+        //- Squared distance between two boxes (minimum image)
+        inline scalar boxDistanceSqr(const node& a, const node& b) const;
+
+
+public:
+
+    // Constructors
+
+        neighbourSearch
+        (
+            const label dim,
+            const periodicBox& periodic,
+            const label leafSize = 12
+        );
+
+
+    // Member Functions
+
+        //- Build the tree and the lists for positions x, search radii and
+        //- particle ids (for a unique order)
+        void build
+        (
+            const vectorField& x,
+            const scalarField& radius,
+            const labelUList& ids
+        );
+
+        //- Particle index at each tree position
+        const labelList& order() const
+        {
+            return order_;
+        }
+
+        //- The chunks of lists
+        const List<chunk>& chunks() const
+        {
+            return chunks_;
+        }
+
+        //- Total number of (directed) pairs in the lists
+        label nPairs() const
+        {
+            return nPairs_;
+        }
+
+        //- Periodic directions
+        const periodicBox& periodic() const
+        {
+            return periodic_;
+        }
+
+        //- Memory held by the lists and the tree [bytes]
+        size_t byteSize() const;
+
+        //- Call func(I, neighbours, nNeighbours) for every particle, in
+        //- parallel over chunks.  func must write only data of particle I.
+        template<class Func>
+        void forAllParticles(const Func& func) const
+        {
+            const label nChunks = chunks_.size();
+
+            #pragma omp parallel for schedule(dynamic, 1)
+            for (label c = 0; c < nChunks; ++c)
+            {
+                const chunk& ch = chunks_[c];
+                const label* nbrs = ch.neighbours.cdata();
+                for (label k = ch.begin; k < ch.end; ++k)
+                {
+                    const label local = k - ch.begin;
+                    const label first = ch.offsets[local];
+                    func
+                    (
+                        order_[k],
+                        nbrs + first,
+                        ch.offsets[local + 1] - first
+                    );
+                }
+            }
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
