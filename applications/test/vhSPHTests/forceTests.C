@@ -1,0 +1,229 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Description
+    The forces are the exact derivative of the internal energy: -m_I a_I
+    (eq. 41 with the wall force 42) against central differences of
+    pi_int = sum m pi(rho) with converged densities, on perturbed lattices
+    in 1-D and 2-D, variable and constant h, with and without a wall, and
+    with periodic sides.  And: neighbour lists against brute force, and the
+    constant-h density against the plain SPH sum.
+
+\*---------------------------------------------------------------------------*/
+
+#include "modelHelpers.H"
+#include "kernelShapes.H"
+
+using namespace Foam;
+using namespace vhSPHTest;
+
+namespace
+{
+
+//- Largest |FD - T| over max |T|, over a set of particles and directions
+scalar forceEnergyMismatch
+(
+    testModel& tm,
+    const labelList& probe,
+    const scalar delta
+)
+{
+    sphModel& model = tm();
+    sphCloud& cloud = tm.cloud();
+    const label dim = model.dim();
+
+    // The same first guess (and so, for constant h, the same h) every time
+    const scalarField guess(cloud.density);
+    model.initialise();
+    const vectorField T(-cloud.mass*cloud.acceleration);   // g = 0 here
+    scalar maxT = 0;
+    forAll(T, i) maxT = max(maxT, mag(T[i]));
+
+    scalar worst = 0;
+    for (const label i : probe)
+    {
+        for (label k = 0; k < dim; ++k)
+        {
+            scalar energy[2];
+            for (label s = 0; s < 2; ++s)
+            {
+                cloud.density = guess;
+                const point saved = cloud.position[i];
+                cloud.position[i][k] += (s == 0 ? delta : -delta);
+                model.initialise();
+                energy[s] = model.internalEnergy();
+                cloud.position[i] = saved;
+            }
+            const scalar fd = (energy[0] - energy[1])/(2*delta);
+            worst = max(worst, mag(fd - T[i][k])/maxT);
+            INFO("particle " << i << " dir " << k << " T " << T[i][k] << " FD " << fd);
+            CHECK(mag(fd - T[i][k]) < 1e-6*maxT);
+        }
+    }
+    cloud.density = guess;
+    return worst;
+}
+
+
+std::string props
+(
+    const label dim,
+    const word& kernel,
+    const word& hMode,
+    const std::string& extra = ""
+)
+{
+    return
+        "nDimensions " + std::to_string(dim) + ";"
+        " kernel " + kernel + ";"
+        " smoothingLength " + hMode + ";"
+        " hRatio 1.3;"
+        " density { tolerance 1e-15; maxIterations 60; }"
+        " equationOfState { type shallowWater; rhoW 1000; }"
+        + extra;
+}
+
+} // End anonymous namespace
+
+
+TEST_CASE("forces are the exact gradient of the internal energy", "[forces]")
+{
+    const scalar dx = 0.1;
+    for (const word& kernel : kernelNames())
+    {
+        for (const word& hMode : {word("variable"), word("constant")})
+        {
+            SECTION("1-D free, wall, " + kernel + " " + hMode)
+            {
+                // 1-D: free cloud, then a wall at x = 0
+                for (const bool wall : {false, true})
+                {
+                    testModel tm
+                    (
+                        props(1, kernel, hMode),
+                        wall ? "left { type plane; point (0 0 0); normal (1 0 0); }" : "",
+                        vector(0, 0, -9.81)
+                    );
+                    fillLattice(tm.cloud(), 1, labelVector(30, 1, 1), dx, 800, 0.2);
+                    tm.cloud().density *= 1.3;   // a poor first guess
+                    const scalar err =
+                        forceEnergyMismatch(tm, labelList({0, 1, 2, 7, 15, 29}), 1e-4*dx);
+                    WARN("1-D " << kernel << " " << hMode << (wall ? " wall" : " free")
+                        << ": max |FD - T|/max|T| = " << err);
+                }
+            }
+            SECTION("2-D wall and periodic, " + kernel + " " + hMode)
+            {
+                // 2-D: wall at x = 0, periodic in y
+                testModel tm
+                (
+                    props(2, kernel, hMode, " periodic { y (0 1.0); }"),
+                    "left { type plane; point (0 0 0); normal (1 0 0); }",
+                    vector(0, 0, -9.81)
+                );
+                fillLattice(tm.cloud(), 2, labelVector(8, 10, 1), dx, 1000, 0.15);
+                const scalar err =
+                    forceEnergyMismatch(tm, labelList({0, 1, 9, 10, 33, 79}), 1e-4*dx);
+                WARN("2-D " << kernel << " " << hMode << " wall+periodic: max |FD - T|/max|T| = " << err);
+            }
+            SECTION("2-D circle wall, " + kernel + " " + hMode)
+            {
+                testModel tm
+                (
+                    props(2, kernel, hMode),
+                    "pond { type circle; centre (0.5 0.5 0); radius 0.75; fluid inside; }",
+                    vector(0, 0, -9.81)
+                );
+                fillLattice(tm.cloud(), 2, labelVector(10, 10, 1), dx, 1000, 0.1);
+                const scalar err =
+                    forceEnergyMismatch(tm, labelList({0, 5, 44, 99}), 1e-4*dx);
+                WARN("2-D " << kernel << " " << hMode << " circle: max |FD - T|/max|T| = " << err);
+            }
+        }
+    }
+}
+
+
+TEST_CASE("neighbour lists equal brute force for varying radii and periodic sides", "[neighbours]")
+{
+    Random rnd(99);
+    for (const label dim : {1, 2, 3})
+    {
+        for (const bool periodic : {false, true})
+        {
+            const label n = dim == 1 ? 200 : dim == 2 ? 800 : 1500;
+            vectorField x(n, Zero);
+            scalarField R(n);
+            labelList ids(n);
+            periodicBox box;
+            for (label k = 0; k < dim; ++k)
+            {
+                if (periodic) box.length[k] = 1;
+            }
+            for (label i = 0; i < n; ++i)
+            {
+                for (label k = 0; k < dim; ++k) x[i][k] = rnd.sample01<scalar>();
+                // radii varying ten times across the cloud
+                R[i] = (dim == 1 ? 0.01 : dim == 2 ? 0.02 : 0.04)*(1 + 9*x[i][0]);
+                ids[i] = n - i;
+            }
+            neighbourSearch search(dim, box, 8);
+            search.build(x, R, ids);
+
+            List<labelHashSet> found(n);
+            search.forAllParticles
+            (
+                [&](const label i, const label* nb, const label nn)
+                {
+                    for (label k = 0; k < nn; ++k) found[i].insert(nb[k]);
+                }
+            );
+            label mismatches = 0, pairs = 0;
+            for (label i = 0; i < n; ++i)
+            {
+                for (label j = 0; j < n; ++j)
+                {
+                    if (i == j) continue;
+                    vector d = x[j] - x[i];
+                    box.wrap(d);
+                    const scalar Rmax = max(R[i], R[j]);
+                    const bool expected = magSqr(d) < Rmax*Rmax;
+                    if (expected) ++pairs;
+                    if (expected != found[i].found(j)) ++mismatches;
+                }
+            }
+            INFO("dim " << dim << " periodic " << periodic << " pairs " << pairs);
+            CHECK(pairs > n);
+            CHECK(mismatches == 0);
+            CHECK(search.nPairs() == pairs);
+        }
+    }
+}
+
+
+TEST_CASE("constant h gives the plain SPH sum without iterations", "[density]")
+{
+    testModel tm(props(2, "cubicSpline", "constant"), "", vector(0, 0, -9.81));
+    fillLattice(tm.cloud(), 2, labelVector(12, 12, 1), 0.1, 1000, 0.3);
+    tm().initialise();
+    const sphCloud& c = tm.cloud();
+    autoPtr<sphKernel> k = sphKernel::New("cubicSpline", 2);
+    scalar worst = 0;
+    forAll(c.position, i)
+    {
+        scalar sum = 0;
+        forAll(c.position, j)
+        {
+            sum += c.mass[j]*k->W(mag(c.position[j] - c.position[i]), c.smoothingLength[i]);
+        }
+        worst = max(worst, mag(sum - c.density[i])/sum);
+        CHECK(c.densityIterations[i] == 0);
+        CHECK(c.smoothingLength[i] == c.smoothingLength[0]);
+    }
+    CHECK(worst < 1e-13);
+}
+
+
+// ************************************************************************* //

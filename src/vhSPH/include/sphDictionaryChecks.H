@@ -1,0 +1,130 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Namespace
+    Foam::sphDict
+
+Description
+    Reading dictionary entries with the checks a new user needs: a value
+    that must be positive (or in a range) gives a FatalIOError naming the
+    file, the entry, what was expected and what was found; an entry that is
+    not known (a misspelt keyword) is fatal too, with the closest known
+    keyword suggested.
+
+SourceFiles
+    sphDictionaryChecks.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef vhSPH_sphDictionaryChecks_H
+#define vhSPH_sphDictionaryChecks_H
+
+#include "dictionary.H"
+#include "wordList.H"
+#include "vector.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace sphDict
+{
+
+//- The sub-dictionary key of dict; FatalIOError if missing or not a
+//- dictionary
+const dictionary& subDict(const dictionary& dict, const word& key);
+
+//- FatalIOError for every entry of dict not in allowed, suggesting the
+//- closest allowed keyword
+void checkKeywords(const dictionary& dict, const wordList& allowed);
+
+//- FatalIOError: entry key of dict should be 'expected' but is value
+void badValue
+(
+    const dictionary& dict,
+    const word& key,
+    const string& expected,
+    const string& value
+);
+
+//- A scalar > 0
+scalar getPositive(const dictionary& dict, const word& key);
+
+//- A scalar > 0, or the default
+scalar getPositiveOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt
+);
+
+//- A scalar >= 0
+scalar getNonNegative(const dictionary& dict, const word& key);
+
+//- A scalar >= 0, or the default
+scalar getNonNegativeOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt
+);
+
+//- A scalar in [lo, hi], or the default
+scalar getInRangeOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt,
+    const scalar lo,
+    const scalar hi
+);
+
+//- A label in [lo, hi]
+label getLabelInRange
+(
+    const dictionary& dict,
+    const word& key,
+    const label lo,
+    const label hi
+);
+
+//- A label in [lo, hi], or the default
+label getLabelInRangeOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const label deflt,
+    const label lo,
+    const label hi
+);
+
+//- A word among the allowed ones
+word getChoice
+(
+    const dictionary& dict,
+    const word& key,
+    const wordList& allowed
+);
+
+//- A word among the allowed ones, or the default
+word getChoiceOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const word& deflt,
+    const wordList& allowed
+);
+
+//- A vector of non-zero length, normalised
+vector getDirection(const dictionary& dict, const word& key);
+
+} // End namespace sphDict
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,270 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Class
+    Foam::sphModel
+
+Description
+    The method of Bonet and Rodriguez-Paz (2005) on a particle cloud,
+    independent of any mesh: the models chosen in sphProperties, the cloud,
+    its neighbour and wall-contact lists, and one time step in the paper's
+    order (section 7):
+
+        kick    v(n+1/2) = v(n) + dt/2 a(n)                 (59, 61)
+        drift   x(n+1)   = x(n) + dt v(n+1/2)               (60)
+        guess   rho(0)   = rho(n) exp(dt rhoDot/rho)        (57)
+        search  neighbour lists and wall contacts, radius 2h(1 + margin)
+        density Newton-Raphson to tolerance, h = h(rho), beta (51-58, 24)
+        state   p, c, pi from the equation of state         (33)
+        forces  a(n+1) = g - (T + T_vis)/m                  (41, 42, 48, 49)
+        kick    v(n+1) = v(n+1/2) + dt/2 a(n+1)
+
+    which is the leap-frog (59)-(61) with variable steps written as
+    kick-drift-kick: the same positions and half-step velocities, with
+    v(n) at the step for output, energies and restarts.  Viscous forces use
+    the predicted v(n+1/2) + dt/2 a(n).
+
+    Dictionary (constant/sphProperties; defaults in brackets):
+    \verbatim
+        nDimensions      2;              // 1, 2 or 3
+        kernel           cubicSpline;    // wendlandC2, wendlandC4
+        wallCorrection   exact;          // [exact] | paperFit (2-D)
+        smoothingLength  variable;       // [variable] | constant
+        hRatio           1.3;            // h0/(m/rho0)^(1/d), [1.3]
+        density
+        {
+            tolerance       1e-13;       // relative residual (58) [1e-13]
+            maxIterations   25;          // [25]
+        }
+        neighbourMargin  0.02;           // list radius 2h(1 + margin) [0.02]
+        equationOfState  { type shallowWater; rhoW 1000; }
+        dissipation      { type none; }  // [none]
+        periodic         { y 1; }        // direction: length or (min max)
+    \endverbatim
+
+SourceFiles
+    sphModel.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef vhSPH_sphModel_H
+#define vhSPH_sphModel_H
+
+#include "sphKernel.H"
+#include "wallCorrection.H"
+#include "sphInteractions.H"
+#include "equationOfState.H"
+#include "sphDissipation.H"
+#include "sphWalls.H"
+#include "neighbourSearch.H"
+#include "boundBox.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class polyMesh;
+
+/*---------------------------------------------------------------------------*\
+                           Class sphModel Declaration
+\*---------------------------------------------------------------------------*/
+
+class sphModel
+{
+public:
+
+    //- Totals of the cloud
+    struct totals
+    {
+        scalar mass = 0;
+        vector momentum = Zero;
+        vector angularMomentum = Zero;
+        scalar kinetic = 0;
+        scalar internal = 0;
+        scalar potential = 0;
+        scalar dissipated = 0;
+
+        scalar energy() const
+        {
+            return kinetic + internal + potential;
+        }
+    };
+
+    //- What the last density solution and search did
+    struct stepStatistics
+    {
+        densityStatistics density;
+        label nRebuilds = 0;
+        label minNeighbours = 0;
+        label maxNeighbours = 0;
+        scalar meanNeighbours = 0;
+        scalar meanIterations = 0;
+        sphWalls::crossing behindWall;
+    };
+
+
+private:
+
+    // Private Data
+
+        //- The dictionary (constant/sphProperties)
+        const dictionary& dict_;
+
+        //- Number of space dimensions
+        const label dim_;
+
+        //- Models
+        autoPtr<sphKernel> kernel_;
+        autoPtr<wallCorrection> wallCorrection_;
+        autoPtr<sphInteractions> interactions_;
+        autoPtr<equationOfState> eos_;
+        autoPtr<sphDissipation> dissipation_;
+        sphWalls walls_;
+
+        //- Density controls
+        densityControls densityControls_;
+
+        //- h0 over the particle's own length (m/rho)^(1/d)
+        scalar hRatio_;
+
+        //- Relative margin of the list radius over 2h
+        scalar neighbourMargin_;
+
+        //- Gravity (constant/g) and its part in the directions of motion
+        vector g_;
+        vector bodyForce_;
+
+        //- Periodic directions
+        periodicBox periodic_;
+
+        //- The particles
+        sphCloud cloud_;
+
+        //- Neighbour lists, wall contacts and the radii they used
+        neighbourSearch search_;
+        wallContacts contacts_;
+        scalarField searchRadius_;
+
+        //- Energy dissipated so far, and the last dissipation rate
+        scalar dissipated_;
+        scalar dissipationRate_;
+
+        //- Statistics of the last step
+        stepStatistics stats_;
+
+
+    // Private Member Functions
+
+        //- Keep only the components of motion
+        inline vector inPlane(const vector& v) const
+        {
+            vector p(v);
+            for (direction k = dim_; k < 3; ++k) p[k] = 0;
+            return p;
+        }
+
+        //- Lists for the current positions and smoothing lengths
+        void buildLists();
+
+        //- Solve the density (rebuilding lists while h outgrows them), then
+        //- the equation of state
+        void solveDensity();
+
+        //- Accelerations and density rates from the current state; U is
+        //- the velocity for the dissipation and the density rate
+        void computeAccelerations(const vectorField& U);
+
+        //- Neighbour statistics
+        void collectStatistics();
+
+
+public:
+
+    //- Runtime type information
+    ClassName("sphModel");
+
+
+    // Constructors
+
+        //- From the dictionary, gravity, the walls dictionary (may be
+        //- empty), the bounds of the domain (origin of periodic directions)
+        //- and the mesh (for mesh-patch walls; may be null)
+        sphModel
+        (
+            const dictionary& dict,
+            const vector& g,
+            const dictionary& wallsDict,
+            const boundBox& bounds,
+            const polyMesh* meshPtr = nullptr
+        );
+
+
+    // Member Functions
+
+        // Access
+
+            label dim() const { return dim_; }
+            const dictionary& dict() const { return dict_; }
+            const sphKernel& kernel() const { return *kernel_; }
+            const wallCorrection& correction() const { return *wallCorrection_; }
+            const sphInteractions& interactions() const { return *interactions_; }
+            const equationOfState& eos() const { return *eos_; }
+            const sphDissipation& dissipation() const { return *dissipation_; }
+            const sphWalls& walls() const { return walls_; }
+            const periodicBox& periodic() const { return periodic_; }
+            const neighbourSearch& search() const { return search_; }
+            const wallContacts& contacts() const { return contacts_; }
+            bool variableH() const { return densityControls_.variableH; }
+            scalar hRatio() const { return hRatio_; }
+            const vector& bodyForce() const { return bodyForce_; }
+            const stepStatistics& statistics() const { return stats_; }
+            scalar dissipated() const { return dissipated_; }
+            void setDissipated(const scalar e) { dissipated_ = e; }
+
+            sphCloud& cloud() { return cloud_; }
+            const sphCloud& cloud() const { return cloud_; }
+
+
+        // Evolution
+
+            //- Start from positions, velocities, masses and densities (the
+            //- initial guess): set h and its constant, solve the density,
+            //- pressures and accelerations
+            void initialise();
+
+            //- Continue from a complete written state (positions,
+            //- velocities, accelerations, densities, density rates and, for
+            //- constant h, smoothing lengths): nothing is re-solved, so a
+            //- restart continues the run exactly
+            void restart();
+
+            //- Advance by dt (kick-drift-kick, see above)
+            void step(const scalar dt);
+
+            //- Stable step (62): maxCo min_I h_I/(c_I + |v_I|)
+            scalar stableDeltaT(const scalar maxCo) const;
+
+            //- Totals of mass, momentum, angular momentum (about the origin)
+            //- and energies at the step
+            totals computeTotals() const;
+
+            //- Total internal energy sum m pi(rho) of the current state
+            scalar internalEnergy() const;
+
+            //- Bytes per particle held by the cloud, lists and contacts
+            scalar bytesPerParticle() const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,80 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+\*---------------------------------------------------------------------------*/
+
+#include "circleWall.H"
+#include "sphDictionaryChecks.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace walls
+{
+    defineTypeNameAndDebug(circle, 0);
+    addToRunTimeSelectionTable(sphWall, circle, dictionary);
+
+    // The same wall under the name a 3-D user looks for
+    addNamedToRunTimeSelectionTable(sphWall, circle, dictionary, cylinder);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::walls::circle::circle
+(
+    const word& name,
+    const dictionary& dict,
+    const label dim,
+    const polyMesh* meshPtr
+)
+:
+    sphWall(name, dim),
+    centre_(dict.get<point>("centre")),
+    radius_(sphDict::getPositive(dict, "radius")),
+    fluidInside_
+    (
+        sphDict::getChoice(dict, "fluid", {"inside", "outside"}) == "inside"
+    )
+{
+    sphDict::checkKeywords(dict, {"type", "centre", "radius", "fluid"});
+    if (dim < 2)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Wall " << name << ": a circle needs 2 or 3 dimensions"
+            << " (this case has 1); use plane walls" << nl
+            << exit(FatalIOError);
+    }
+    centre_.z() = 0;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::walls::circle::contacts
+(
+    const vectorField& x,
+    const scalarField& reach,
+    DynamicList<contact>& result
+) const
+{
+    const scalar sign = fluidInside_ ? -1 : 1;
+    forAll(x, i)
+    {
+        const vector d(x[i].x() - centre_.x(), x[i].y() - centre_.y(), 0);
+        const scalar r = mag(d);
+        const scalar y = sign*(r - radius_);
+        if (y < reach[i])
+        {
+            const vector n = r > VSMALL ? (sign/r)*d : vector(Zero);
+            result.append(contact{i, y, n});
+        }
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,97 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Class
+    Foam::walls::circle
+
+Description
+    A circular wall in the x-y plane (in 3-D a cylinder along z), the fluid
+    inside or outside.  The wall correction uses the distance to the circle
+    as for a plane, which is exact as radius/h grows and a close
+    approximation for radius >> 2h.
+    \verbatim
+        pond
+        {
+            type    circle;         // or cylinder
+            centre  (0 0 0);
+            radius  5;
+            fluid   inside;         // inside | outside
+        }
+    \endverbatim
+
+SourceFiles
+    circleWall.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef vhSPH_circleWall_H
+#define vhSPH_circleWall_H
+
+#include "sphWall.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace walls
+{
+
+/*---------------------------------------------------------------------------*\
+                            Class circle Declaration
+\*---------------------------------------------------------------------------*/
+
+class circle
+:
+    public sphWall
+{
+    // Private Data
+
+        point centre_;
+        scalar radius_;
+        bool fluidInside_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("circle");
+
+
+    // Constructors
+
+        circle
+        (
+            const word& name,
+            const dictionary& dict,
+            const label dim,
+            const polyMesh* meshPtr
+        );
+
+
+    //- Destructor
+    virtual ~circle() = default;
+
+
+    // Member Functions
+
+        virtual void contacts
+        (
+            const vectorField& x,
+            const scalarField& reach,
+            DynamicList<contact>& result
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace walls
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

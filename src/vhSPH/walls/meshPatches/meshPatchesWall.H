@@ -1,0 +1,99 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Class
+    Foam::walls::meshPatches
+
+Description
+    Walls from the patches of the background mesh: each selected patch must
+    be planar and becomes a plane wall through its faces, with the normal
+    into the domain.
+    \verbatim
+        sides
+        {
+            type     meshPatches;
+            patches  (leftWall "tank.*");   // default: every patch of type wall
+        }
+    \endverbatim
+
+SourceFiles
+    meshPatchesWall.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef vhSPH_meshPatchesWall_H
+#define vhSPH_meshPatchesWall_H
+
+#include "planeWall.H"
+#include "PtrList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace walls
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class meshPatches Declaration
+\*---------------------------------------------------------------------------*/
+
+class meshPatches
+:
+    public sphWall
+{
+    // Private Data
+
+        //- One plane per patch
+        PtrList<plane> planes_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("meshPatches");
+
+
+    // Constructors
+
+        meshPatches
+        (
+            const word& name,
+            const dictionary& dict,
+            const label dim,
+            const polyMesh* meshPtr
+        );
+
+
+    //- Destructor
+    virtual ~meshPatches() = default;
+
+
+    // Member Functions
+
+        const PtrList<plane>& planes() const
+        {
+            return planes_;
+        }
+
+        virtual void contacts
+        (
+            const vectorField& x,
+            const scalarField& reach,
+            DynamicList<contact>& result
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace walls
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,112 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Class
+    Foam::walls::plane
+
+Description
+    An infinite plane wall (a line in 2-D, a point in 1-D):
+        y = (x - point) . normal                                     (eq. 7)
+    \verbatim
+        left
+        {
+            type    plane;
+            point   (0 0 0);
+            normal  (1 0 0);        // into the fluid; any length but zero
+        }
+    \endverbatim
+
+SourceFiles
+    planeWall.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef vhSPH_planeWall_H
+#define vhSPH_planeWall_H
+
+#include "sphWall.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace walls
+{
+
+/*---------------------------------------------------------------------------*\
+                            Class plane Declaration
+\*---------------------------------------------------------------------------*/
+
+class plane
+:
+    public sphWall
+{
+    // Private Data
+
+        point origin_;
+        vector normal_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("plane");
+
+
+    // Constructors
+
+        plane
+        (
+            const word& name,
+            const dictionary& dict,
+            const label dim,
+            const polyMesh* meshPtr
+        );
+
+        //- From a point and a unit normal (meshPatches)
+        plane
+        (
+            const word& name,
+            const point& origin,
+            const vector& normal,
+            const label dim
+        );
+
+
+    //- Destructor
+    virtual ~plane() = default;
+
+
+    // Member Functions
+
+        const point& origin() const
+        {
+            return origin_;
+        }
+
+        const vector& normal() const
+        {
+            return normal_;
+        }
+
+        virtual void contacts
+        (
+            const vectorField& x,
+            const scalarField& reach,
+            DynamicList<contact>& result
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace walls
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

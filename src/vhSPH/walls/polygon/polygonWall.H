@@ -1,0 +1,110 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Class
+    Foam::walls::polygon
+
+Description
+    A closed polygon in the x-y plane, the fluid inside or outside.  Every
+    edge is a wall segment: a particle within reach of several edges gets a
+    contact from each (with the distance to the edge, or to its end vertex),
+    so that corners combine as wallContacts describes; where the closest
+    point of two edges is their shared vertex (a corner pointing into the
+    fluid) the vertex counts once.
+    \verbatim
+        tank
+        {
+            type    polygon;
+            points  ((0 0 0) (4 0 0) (4 2 0) (0 2 0));
+            fluid   inside;         // inside | outside
+        }
+    \endverbatim
+
+SourceFiles
+    polygonWall.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef vhSPH_polygonWall_H
+#define vhSPH_polygonWall_H
+
+#include "sphWall.H"
+#include "pointField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace walls
+{
+
+/*---------------------------------------------------------------------------*\
+                           Class polygon Declaration
+\*---------------------------------------------------------------------------*/
+
+class polygon
+:
+    public sphWall
+{
+    // Private Data
+
+        //- Vertices (z = 0)
+        pointField points_;
+
+        //- Whether the fluid is inside
+        bool fluidInside_;
+
+        //- Unit normal of each edge (i -> i+1) towards the fluid
+        vectorField edgeNormals_;
+
+
+    // Private Member Functions
+
+        //- Whether p is inside the polygon (crossing number)
+        bool inside(const point& p) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("polygon");
+
+
+    // Constructors
+
+        polygon
+        (
+            const word& name,
+            const dictionary& dict,
+            const label dim,
+            const polyMesh* meshPtr
+        );
+
+
+    //- Destructor
+    virtual ~polygon() = default;
+
+
+    // Member Functions
+
+        virtual void contacts
+        (
+            const vectorField& x,
+            const scalarField& reach,
+            DynamicList<contact>& result
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace walls
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,148 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Class
+    Foam::sphWall
+
+Description
+    A rigid wall, run-time selected by the entry \c type of its
+    sub-dictionary in constant/sphWalls:
+      - plane        point, normal into the fluid (in 1-D: a point wall)
+      - circle       centre, radius, fluid inside or outside (in 3-D a
+                     cylinder along z)
+      - polygon      closed polygon, fluid inside or outside
+      - meshPatches  the planar patches of the background mesh
+
+    contacts() gives, for every particle within reach of the wall, the
+    signed distance y (positive on the fluid side, eq. 7) and the unit normal
+    n into the fluid (the direction in which y grows), so that the wall
+    correction gamma(y/h) and its force (42) follow.  One virtual call per
+    wall per step; the loop over particles is inside.
+
+SourceFiles
+    sphWall.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef vhSPH_sphWall_H
+#define vhSPH_sphWall_H
+
+#include "dictionary.H"
+#include "pointField.H"
+#include "DynamicList.H"
+#include "runTimeSelectionTables.H"
+#include "autoPtr.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class polyMesh;
+
+/*---------------------------------------------------------------------------*\
+                          Class sphWall Declaration
+\*---------------------------------------------------------------------------*/
+
+class sphWall
+{
+public:
+
+    //- One particle-wall contact
+    struct contact
+    {
+        label particle;
+        scalar distance;
+        vector normal;
+    };
+
+
+protected:
+
+    // Protected Data
+
+        //- Name (the sub-dictionary keyword)
+        const word name_;
+
+        //- Number of space dimensions
+        const label dim_;
+
+
+    // Protected Member Functions
+
+        //- Zero the components beyond dim of a vector
+        vector project(const vector& v) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("sphWall");
+
+
+    // Declare run-time constructor selection table
+
+        declareRunTimeSelectionTable
+        (
+            autoPtr,
+            sphWall,
+            dictionary,
+            (
+                const word& name,
+                const dictionary& dict,
+                const label dim,
+                const polyMesh* meshPtr
+            ),
+            (name, dict, dim, meshPtr)
+        );
+
+
+    // Constructors
+
+        sphWall(const word& name, const label dim);
+
+
+    // Selectors
+
+        static autoPtr<sphWall> New
+        (
+            const word& name,
+            const dictionary& dict,
+            const label dim,
+            const polyMesh* meshPtr
+        );
+
+
+    //- Destructor
+    virtual ~sphWall() = default;
+
+
+    // Member Functions
+
+        const word& name() const
+        {
+            return name_;
+        }
+
+        //- Append the contacts of every particle closer than reach[i]
+        //- (and every particle behind the wall), in particle order
+        virtual void contacts
+        (
+            const vectorField& x,
+            const scalarField& reach,
+            DynamicList<contact>& result
+        ) const = 0;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,120 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+\*---------------------------------------------------------------------------*/
+
+#include "sphWalls.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::sphWalls::sphWalls
+(
+    const dictionary& dict,
+    const label dim,
+    const polyMesh* meshPtr
+)
+:
+    walls_()
+{
+    for (const entry& e : dict)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry '" << e.keyword() << "' in " << dict.name()
+                << " is not a wall: every entry should be a dictionary"
+                << " { type ...; }" << nl << exit(FatalIOError);
+        }
+        walls_.append(sphWall::New(e.keyword(), e.dict(), dim, meshPtr));
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::sphWalls::build
+(
+    const vectorField& x,
+    const scalarField& reach,
+    wallContacts& result
+) const
+{
+    const label n = x.size();
+    result.clear(n);
+    if (walls_.empty())
+    {
+        return;
+    }
+
+    // Contacts of every wall, in wall order and particle order
+    DynamicList<sphWall::contact> all;
+    DynamicList<label> wallOf;
+    forAll(walls_, w)
+    {
+        const label start = all.size();
+        walls_[w].contacts(x, reach, all);
+        for (label c = start; c < all.size(); ++c)
+        {
+            wallOf.append(w);
+        }
+    }
+
+    // Stable counting sort by particle
+    labelList& offsets = result.offsets;
+    for (const sphWall::contact& c : all)
+    {
+        ++offsets[c.particle + 1];
+    }
+    for (label i = 0; i < n; ++i)
+    {
+        offsets[i + 1] += offsets[i];
+    }
+    const label nContacts = all.size();
+    result.distance.setSize(nContacts);
+    result.normal.setSize(nContacts);
+    result.wall.setSize(nContacts);
+    labelList fill(SubList<label>(offsets, n));
+    forAll(all, c)
+    {
+        const label slot = fill[all[c].particle]++;
+        result.distance[slot] = all[c].distance;
+        result.normal[slot] = all[c].normal;
+        result.wall[slot] = wallOf[c];
+    }
+}
+
+
+Foam::sphWalls::crossing Foam::sphWalls::behind
+(
+    const wallContacts& contacts
+) const
+{
+    crossing result;
+    const label n = contacts.offsets.size() - 1;
+    for (label i = 0; i < n; ++i)
+    {
+        bool counted = false;
+        for (label c = contacts.offsets[i]; c < contacts.offsets[i + 1]; ++c)
+        {
+            if (contacts.distance[c] < 0)
+            {
+                if (!counted)
+                {
+                    ++result.count;
+                    counted = true;
+                }
+                if (result.particle < 0 || contacts.distance[c] < result.distance)
+                {
+                    result.particle = i;
+                    result.wall = contacts.wall[c];
+                    result.distance = contacts.distance[c];
+                }
+            }
+        }
+    }
+    return result;
+}
+
+
+// ************************************************************************* //

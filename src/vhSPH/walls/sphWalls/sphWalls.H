@@ -1,0 +1,112 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Class
+    Foam::sphWalls
+
+Description
+    The walls of a case (constant/sphWalls: one sub-dictionary per wall,
+    each with its type), and the per-particle contact lists built from them
+    once per step.
+
+    \verbatim
+        left   { type plane;  point (0 0 0); normal (1 0 0); }
+        pond   { type circle; centre (0 0 0); radius 5; fluid inside; }
+    \endverbatim
+
+SourceFiles
+    sphWalls.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef vhSPH_sphWalls_H
+#define vhSPH_sphWalls_H
+
+#include "sphWall.H"
+#include "wallContacts.H"
+#include "PtrList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class sphWalls Declaration
+\*---------------------------------------------------------------------------*/
+
+class sphWalls
+{
+    // Private Data
+
+        PtrList<sphWall> walls_;
+
+
+public:
+
+    //- A particle behind a wall
+    struct crossing
+    {
+        label count = 0;        //- Particles behind some wall
+        label particle = -1;    //- One of them
+        label wall = -1;        //- and its wall
+        scalar distance = 0;    //- and how far behind
+    };
+
+
+    // Constructors
+
+        //- No walls
+        sphWalls() = default;
+
+        //- From a dictionary of walls
+        sphWalls
+        (
+            const dictionary& dict,
+            const label dim,
+            const polyMesh* meshPtr
+        );
+
+
+    // Member Functions
+
+        label size() const
+        {
+            return walls_.size();
+        }
+
+        bool empty() const
+        {
+            return walls_.empty();
+        }
+
+        const sphWall& operator[](const label i) const
+        {
+            return walls_[i];
+        }
+
+        //- Contacts of every particle within reach[i] of a wall, ordered by
+        //- particle, then wall
+        void build
+        (
+            const vectorField& x,
+            const scalarField& reach,
+            wallContacts& result
+        ) const;
+
+        //- Particles behind a wall (negative distance) in the contacts
+        crossing behind(const wallContacts& contacts) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
