@@ -1,0 +1,74 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Application
+    vhSPHFoam
+
+Group
+    grpLagrangianSolvers
+
+Description
+    Variable-h Hamiltonian SPH (Bonet and Rodriguez-Paz, J. Comput. Phys.
+    2005) on a particle cloud: density from the kernel sum solved by
+    Newton-Raphson with h tied to the density, the wall correction and its
+    contact force, forces that are the exact derivative of the internal
+    energy, viscosity from a dissipative potential, leap-frog with CFL time
+    steps.  Shallow-water, Tait and ideal-gas fluids; constant-h standard
+    SPH for comparison.
+
+    Reads constant/sphProperties, constant/g, constant/sphWalls and
+    <startTime>/lagrangian/<cloudName>/; writes time directories that
+    foamToVTK, paraFoam, decomposePar and reconstructPar read.
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "Time.H"
+#include "fvMesh.H"
+#include "columnFvMesh.H"
+#include "sphCase.H"
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Variable-h Hamiltonian SPH (Bonet and Rodriguez-Paz 2005)"
+        " on the particle cloud of constant/sphProperties"
+    );
+    argList::noParallel();
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createFields.H"
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        sph.setDeltaT();
+
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        sph.evolve();
+
+        sph.write();
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,651 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+\*---------------------------------------------------------------------------*/
+
+#include "sphCase.H"
+#include "sphDictionaryChecks.H"
+#include "uniformDimensionedFields.H"
+#include "OSspecific.H"
+#include "IFstream.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(sphCase, 0);
+}
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+Foam::sphCase::checkAction readAction
+(
+    const Foam::dictionary& dict,
+    const Foam::word& key,
+    const Foam::word& deflt
+)
+{
+    return
+        Foam::sphDict::getChoiceOrDefault(dict, key, deflt, {"fatal", "warn"})
+     == "fatal"
+      ? Foam::sphCase::checkAction::fatal
+      : Foam::sphCase::checkAction::warn;
+}
+
+Foam::IOobject propertiesIO(const Foam::fvMesh& mesh, const Foam::word& name,
+    const Foam::IOobject::readOption r)
+{
+    return Foam::IOobject
+    (
+        name,
+        mesh.time().constant(),
+        mesh,
+        r,
+        Foam::IOobject::NO_WRITE
+    );
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::sphCase::sphCase(Time& runTime, const fvMesh& mesh)
+:
+    runTime_(runTime),
+    mesh_(mesh),
+    properties_(propertiesIO(mesh, "sphProperties", IOobject::MUST_READ_IF_MODIFIED)),
+    wallsDict_(propertiesIO(mesh, "sphWalls", IOobject::READ_IF_PRESENT)),
+    g_(readGravity()),
+    cloudName_(properties_.getOrDefault<word>("cloudName", "sphCloud")),
+    model_(),
+    io_(mesh, cloudName_),
+    adjustTimeStep_(false),
+    maxCo_(0.3),
+    maxDeltaT_(GREAT),
+    lastDeltaT_(0),
+    firstDeltaT_(0),
+    nonFinite_(checkAction::fatal),
+    densityNotConverged_(checkAction::warn),
+    wallCrossing_(checkAction::fatal),
+    outsideMesh_(checkAction::fatal),
+    minDeltaTRatio_(1e-4),
+    wallCrossings_(0),
+    maxBehindWall_(0),
+    initialTotals_(),
+    backup_()
+{
+    // Dimensions against the mesh
+    const label dim = sphDict::getLabelInRange(properties_, "nDimensions", 1, 3);
+    if (dim != mesh.nSolutionD())
+    {
+        FatalIOErrorInFunction(properties_)
+            << "nDimensions " << dim << " in " << properties_.name()
+            << " does not match the mesh, which solves in "
+            << mesh.nSolutionD() << " direction(s) (its empty patches)" << nl
+            << exit(FatalIOError);
+    }
+
+    model_.reset
+    (
+        new sphModel(properties_, g_, wallsDict_, mesh.bounds(), &mesh)
+    );
+
+    // Checks
+    if (properties_.found("checks", keyType::LITERAL))
+    {
+        const dictionary& cd = sphDict::subDict(properties_, "checks");
+        sphDict::checkKeywords
+        (
+            cd,
+            {"nonFinite", "densityNotConverged", "wallCrossing",
+             "outsideMesh", "minDeltaTRatio"}
+        );
+        nonFinite_ = readAction(cd, "nonFinite", "fatal");
+        densityNotConverged_ = readAction(cd, "densityNotConverged", "warn");
+        wallCrossing_ = readAction(cd, "wallCrossing", "fatal");
+        outsideMesh_ = readAction(cd, "outsideMesh", "fatal");
+        minDeltaTRatio_ =
+            sphDict::getInRangeOrDefault(cd, "minDeltaTRatio", 1e-4, 0, 1);
+    }
+
+    // Time-step controls of controlDict
+    const dictionary& cd = runTime.controlDict();
+    adjustTimeStep_ = cd.getOrDefault<Switch>("adjustTimeStep", false);
+    maxCo_ = sphDict::getInRangeOrDefault(cd, "maxCo", 0.3, 1e-6, 1);
+    maxDeltaT_ = sphDict::getPositiveOrDefault(cd, "maxDeltaT", GREAT);
+    if (!(runTime.deltaTValue() > 0))
+    {
+        sphDict::badValue(cd, "deltaT", "a positive number", Foam::name(runTime.deltaTValue()));
+    }
+
+    Info<< "SPH model" << nl
+        << "    cloud               " << cloudName_ << nl
+        << "    dimensions          " << dim << nl
+        << "    kernel              " << properties_.get<word>("kernel") << nl
+        << "    smoothing length    "
+        << (model_->variableH() ? "variable (h = hRatio (m/rho)^(1/d))" : "constant")
+        << ", hRatio " << model_->hRatio() << nl
+        << "    equation of state   " << model_->eos().type() << nl
+        << "    dissipation         " << model_->dissipation().description().c_str() << nl
+        << "    walls               " << model_->walls().size() << nl;
+    if (model_->periodic().any())
+    {
+        Info<< "    periodic lengths    " << model_->periodic().length
+            << " from " << model_->periodic().origin << nl;
+    }
+    Info<< endl;
+
+    start();
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::vector Foam::sphCase::readGravity() const
+{
+    IOobject io(propertiesIO(mesh_, "g", IOobject::MUST_READ));
+    if (!isFile(io.objectPath()))
+    {
+        return Zero;
+    }
+    uniformDimensionedVectorField g(io);
+    return g.value();
+}
+
+
+void Foam::sphCase::start()
+{
+    sphCloudIO::removeIncomplete(runTime_.path());
+
+    const word timeName(runTime_.timeName());
+    sphModel& model = *model_;
+    sphCloud& cloud = model.cloud();
+
+    const scalar depthToDensity =
+        model.eos().isShallowWater() ? model.eos().referenceDensity() : 0;
+
+    const sphCloudIO::contents in = io_.read(timeName, cloud, depthToDensity);
+
+    Info<< "Reading cloud " << cloudName_ << " at time " << timeName << ": "
+        << in.size << " particles" << nl;
+
+    checkInitialCloud();
+
+    dictionary state;
+    const bool haveState = io_.readState(timeName, state);
+
+    if (in.restartable && haveState)
+    {
+        // Continue exactly: the written state, nothing re-solved
+        const scalar t = state.get<scalar>("time");
+        const label index = state.get<label>("timeIndex");
+        lastDeltaT_ = state.get<scalar>("deltaT");
+        firstDeltaT_ = state.getOrDefault<scalar>("firstDeltaT", lastDeltaT_);
+        wallCrossings_ = state.getOrDefault<label>("wallCrossings", 0);
+        runTime_.setTime(t, index);
+        model.restart();
+        model.setDissipated(state.getOrDefault<scalar>("dissipatedEnergy", 0));
+        if (state.found("initialEnergy"))
+        {
+            initialTotals_ = model.computeTotals();
+            initialTotals_.kinetic = state.get<scalar>("initialEnergy");
+            initialTotals_.internal = 0;
+            initialTotals_.potential = 0;
+        }
+        Info<< "Restart from the written state at time " << runTime_.timeName()
+            << " (time index " << index << ", last deltaT " << lastDeltaT_
+            << ")" << nl << endl;
+    }
+    else
+    {
+        Info<< "Initial density solution" << endl;
+        model.initialise();
+        initialTotals_ = model.computeTotals();
+
+        const sphModel::stepStatistics& st = model.statistics();
+        Info<< "    iterations mean " << st.meanIterations
+            << " max " << st.density.maxIterations
+            << ", neighbours min " << st.minNeighbours
+            << " mean " << st.meanNeighbours
+            << " max " << st.maxNeighbours << nl << endl;
+        checkStep();
+    }
+
+    Info<< "Memory: " << model.bytesPerParticle() << " bytes per particle, "
+        << model.bytesPerParticle()*cloud.size()/1048576.0 << " MiB for "
+        << cloud.size() << " particles" << nl << endl;
+
+    printTotals(model.computeTotals());
+}
+
+
+void Foam::sphCase::checkInitialCloud() const
+{
+    const sphModel& model = *model_;
+    const sphCloud& cloud = model.cloud();
+    const fileName dir(io_.cloudDir(runTime_.timeName()));
+    const label n = cloud.size();
+
+    if (n == 0)
+    {
+        FatalErrorInFunction
+            << "The cloud " << dir << " has no particles" << nl
+            << exit(FatalError);
+    }
+
+    for (label i = 0; i < n; ++i)
+    {
+        if (!(cloud.mass[i] > 0))
+        {
+            FatalErrorInFunction
+                << "Particle " << cloud.id[i] << " has mass " << cloud.mass[i]
+                << " in " << dir/"mass" << ": masses must be positive" << nl
+                << exit(FatalError);
+        }
+        if (!(cloud.density[i] > 0))
+        {
+            FatalErrorInFunction
+                << "Particle " << cloud.id[i] << " has density "
+                << cloud.density[i] << " in " << dir
+                << "/rho (or depth): densities must be positive" << nl
+                << exit(FatalError);
+        }
+    }
+
+    // Inside the background mesh
+    const labelList cells(findCells());
+    forAll(cells, i)
+    {
+        if (cells[i] < 0)
+        {
+            FatalErrorInFunction
+                << "Particle " << cloud.id[i] << " at " << cloud.position[i]
+                << " (" << dir/"positions" << ") is outside the background"
+                << " mesh (bounds " << mesh_.bounds() << ")" << nl
+                << "    Every particle must lie inside the mesh: enlarge the"
+                << " blockMesh domain" << nl << exit(FatalError);
+        }
+    }
+
+    // No particle behind a wall
+    if (model.walls().size())
+    {
+        scalarField reach(n, GREAT);
+        wallContacts contacts;
+        model.walls().build(cloud.position, reach, contacts);
+        const sphWalls::crossing c = model.walls().behind(contacts);
+        if (c.count)
+        {
+            FatalErrorInFunction
+                << "Wall '" << model.walls()[c.wall].name()
+                << "' (constant/sphWalls) cuts the initial cloud: "
+                << c.count << " particle(s) are behind it, e.g. particle "
+                << cloud.id[c.particle] << " at "
+                << cloud.position[c.particle] << ", " << -c.distance
+                << " behind the wall" << nl
+                << "    Check the wall's point/normal (the normal points into"
+                << " the fluid) or the particle regions" << nl
+                << exit(FatalError);
+        }
+    }
+}
+
+
+Foam::labelList Foam::sphCase::findCells() const
+{
+    const vectorField& x = model_->cloud().position;
+    labelList cells(x.size(), -1);
+    const boundBox& bb = mesh_.bounds();
+    forAll(x, i)
+    {
+        if (bb.contains(x[i]))
+        {
+            cells[i] = mesh_.findCell(x[i]);
+        }
+    }
+    return cells;
+}
+
+
+void Foam::sphCase::checkStep()
+{
+    const sphModel& model = *model_;
+    const sphCloud& cloud = model.cloud();
+    const sphModel::stepStatistics& st = model.statistics();
+    const label n = cloud.size();
+
+    // Non-finite values
+    for (label i = 0; i < n; ++i)
+    {
+        if
+        (
+            !std::isfinite(mag(cloud.position[i]))
+         || !std::isfinite(mag(cloud.velocity[i]))
+         || !std::isfinite(mag(cloud.acceleration[i]))
+         || !std::isfinite(cloud.density[i])
+         || !(cloud.density[i] > 0)
+         || !std::isfinite(cloud.pressure[i])
+        )
+        {
+            OStringStream os;
+            os  << "Particle " << cloud.id[i] << " has a non-finite or"
+                << " non-positive value at time " << runTime_.timeName()
+                << ": position " << cloud.position[i]
+                << ", U " << cloud.velocity[i]
+                << ", rho " << cloud.density[i];
+            fault(nonFinite_, os.str());
+            break;
+        }
+    }
+
+    // Density solution
+    if (st.density.nUnconverged)
+    {
+        const label i = st.density.firstUnconverged;
+        OStringStream os;
+        os  << st.density.nUnconverged << " particle(s) did not reach the"
+            << " density tolerance in " << st.density.maxIterations
+            << " iterations; worst particle " << cloud.id[i] << " at "
+            << cloud.position[i] << " with relative residual "
+            << st.density.worstResidual;
+        fault(densityNotConverged_, os.str());
+    }
+
+    // Walls
+    if (st.behindWall.count)
+    {
+        wallCrossings_ += st.behindWall.count;
+        maxBehindWall_ = max(maxBehindWall_, st.behindWall.count);
+        const label i = st.behindWall.particle;
+        OStringStream os;
+        os  << st.behindWall.count << " particle(s) behind wall '"
+            << model.walls()[st.behindWall.wall].name() << "' at time "
+            << runTime_.timeName() << ", e.g. particle " << cloud.id[i]
+            << " at " << cloud.position[i] << ", "
+            << -st.behindWall.distance << " behind it";
+        fault(wallCrossing_, os.str());
+    }
+
+    // The mesh: a bounding-box test each step (cheap)
+    const boundBox& bb = mesh_.bounds();
+    for (label i = 0; i < n; ++i)
+    {
+        if (!bb.contains(cloud.position[i]))
+        {
+            OStringStream os;
+            os  << "Particle " << cloud.id[i] << " at " << cloud.position[i]
+                << " left the background mesh (bounds " << bb << ") at time "
+                << runTime_.timeName()
+                << "; enlarge the mesh or add a wall";
+            fault(outsideMesh_, os.str());
+            break;
+        }
+    }
+}
+
+
+void Foam::sphCase::fault(const checkAction action, const string& message)
+{
+    if (action == checkAction::warn)
+    {
+        WarningInFunction << message.c_str() << endl;
+        return;
+    }
+
+    if (backup_.valid)
+    {
+        // Write the state of the step before the fault
+        sphCloud& cloud = model_->cloud();
+        cloud.position = backup_.position;
+        cloud.velocity = backup_.velocity;
+        cloud.acceleration = backup_.acceleration;
+        cloud.density = backup_.density;
+        cloud.densityRate = backup_.densityRate;
+        cloud.smoothingLength = backup_.smoothingLength;
+        model_->setDissipated(backup_.dissipated);
+        model_->eos().correct
+        (
+            cloud.density, cloud.pressure, cloud.soundSpeed,
+            cloud.internalEnergy
+        );
+        runTime_.setTime(backup_.time, backup_.timeIndex);
+        lastDeltaT_ = backup_.deltaT;
+        writeCloud();
+        Info<< "Wrote the state before the fault at time "
+            << runTime_.timeName() << endl;
+    }
+
+    FatalErrorInFunction
+        << message.c_str() << nl
+        << "    (the check can be made a warning in the 'checks' dictionary"
+        << " of constant/sphProperties)" << nl
+        << exit(FatalError);
+}
+
+
+void Foam::sphCase::saveBackup()
+{
+    const sphCloud& cloud = model_->cloud();
+    backup_.position = cloud.position;
+    backup_.velocity = cloud.velocity;
+    backup_.acceleration = cloud.acceleration;
+    backup_.density = cloud.density;
+    backup_.densityRate = cloud.densityRate;
+    backup_.smoothingLength = cloud.smoothingLength;
+    backup_.time = runTime_.value();
+    backup_.timeIndex = runTime_.timeIndex();
+    backup_.deltaT = lastDeltaT_;
+    backup_.dissipated = model_->dissipated();
+    backup_.valid = true;
+}
+
+
+void Foam::sphCase::writeCloud()
+{
+    const sphModel& model = *model_;
+    const sphCloud& cloud = model.cloud();
+    const word timeName(runTime_.timeName());
+
+    const labelList cells(findCells());
+    forAll(cells, i)
+    {
+        if (cells[i] < 0)
+        {
+            WarningInFunction
+                << "Particle " << cloud.id[i] << " at " << cloud.position[i]
+                << " is outside the background mesh; readers of the case"
+                << " will not find it" << endl;
+            break;
+        }
+    }
+
+    io_.beginWrite(timeName, runTime_.writeFormat());
+
+    io_.writePositions(cloud.position, cells);
+    io_.writeField("U", cloud.velocity);
+    io_.writeField("acceleration", cloud.acceleration);
+    io_.writeField("mass", cloud.mass);
+    io_.writeField("rho", cloud.density);
+    io_.writeField("densityRate", cloud.densityRate);
+    io_.writeField("p", cloud.pressure);
+    io_.writeField("smoothingLength", cloud.smoothingLength);
+    io_.writeField("wallCorrection", cloud.wallGamma);
+    io_.writeField("nNeighbours", cloud.nNeighbours);
+    io_.writeField("densityIterations", cloud.densityIterations);
+    io_.writeField("origId", cloud.id);
+    io_.writeField("origProcId", cloud.origProcId);
+    if (model.eos().isShallowWater())
+    {
+        io_.writeField("depth", cloud.density/model.eos().referenceDensity());
+    }
+
+    // Readers find the cloud through its geometry entry
+    dictionary cloudProperties;
+    cloudProperties.add("geometry", word("positions"));
+    io_.writeDictionary
+    (
+        fileName("uniform")/"lagrangian"/cloudName_, "cloudProperties",
+        cloudProperties
+    );
+
+    // What Time::writeTimeDict writes
+    dictionary timeDict;
+    timeDict.add("value", Time::timeName(runTime_.value(), 17));
+    timeDict.add("name", string(timeName));
+    timeDict.add("index", runTime_.timeIndex());
+    timeDict.add("deltaT", runTime_.deltaTValue());
+    timeDict.add("deltaT0", runTime_.deltaT0Value());
+    io_.writeDictionary("uniform", "time", timeDict);
+
+    // What an exact restart needs
+    const sphModel::totals t0 = initialTotals_;
+    dictionary state;
+    state.add("time", runTime_.value());
+    state.add("timeIndex", runTime_.timeIndex());
+    state.add("deltaT", lastDeltaT_);
+    state.add("firstDeltaT", firstDeltaT_);
+    state.add("dissipatedEnergy", model.dissipated());
+    state.add("initialEnergy", t0.energy());
+    state.add("wallCrossings", wallCrossings_);
+    state.add("nParticles", cloud.size());
+    io_.writeDictionary("uniform", "vhSPHState", state);
+
+    io_.endWrite();
+}
+
+
+void Foam::sphCase::printTotals(const sphModel::totals& t) const
+{
+    const scalar E0 = initialTotals_.energy();
+    Info<< "Totals at time " << runTime_.timeName() << nl
+        << "    mass                " << t.mass << nl
+        << "    momentum            " << t.momentum << nl
+        << "    angular momentum    " << t.angularMomentum << nl
+        << "    kinetic energy      " << t.kinetic << nl
+        << "    internal energy     " << t.internal << nl
+        << "    potential energy    " << t.potential << nl
+        << "    dissipated energy   " << t.dissipated << nl
+        << "    energy + dissipated " << t.energy() + t.dissipated;
+    if (mag(E0) > 0)
+    {
+        Info<< " (relative change " << (t.energy() + t.dissipated - E0)/mag(E0)
+            << ")";
+    }
+    Info<< nl
+        << "    wall crossings      " << wallCrossings_ << nl << endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::sphCase::setDeltaT()
+{
+    scalar dt = runTime_.deltaTValue();
+
+    if (adjustTimeStep_)
+    {
+        dt = min(model_->stableDeltaT(maxCo_), maxDeltaT_);
+        if (lastDeltaT_ > 0)
+        {
+            dt = min(dt, 1.2*lastDeltaT_);
+        }
+    }
+
+    // Hit write times (absolute multiples of writeInterval) and the end
+    const scalar t = runTime_.value();
+    const dictionary& cd = runTime_.controlDict();
+    if (cd.get<word>("writeControl") == "adjustableRunTime")
+    {
+        const scalar interval = cd.get<scalar>("writeInterval");
+        const scalar k = std::floor(t/interval + 1e-9);
+        const scalar remaining = (k + 1)*interval - t;
+        if (dt >= remaining*(1 - 1e-9))
+        {
+            dt = remaining;
+        }
+        else if (dt > 0.5*remaining)
+        {
+            dt = 0.5*remaining;
+        }
+    }
+    const scalar toEnd = runTime_.endTime().value() - t;
+    if (toEnd > 0 && dt >= toEnd*(1 - 1e-9))
+    {
+        dt = toEnd;
+    }
+
+    if (firstDeltaT_ == 0)
+    {
+        firstDeltaT_ = dt;
+    }
+    if (adjustTimeStep_ && dt < minDeltaTRatio_*firstDeltaT_)
+    {
+        OStringStream os;
+        os  << "The time step collapsed to " << dt << " at time "
+            << runTime_.timeName() << " (first step " << firstDeltaT_
+            << ", limit minDeltaTRatio " << minDeltaTRatio_ << ")";
+        fault(checkAction::fatal, os.str());
+    }
+
+    runTime_.setDeltaT(dt, false);
+    lastDeltaT_ = dt;
+
+    const scalar Co = dt*maxCo_/max(model_->stableDeltaT(maxCo_), VSMALL);
+    Info<< "Courant Number max: " << Co << nl
+        << "deltaT = " << dt << endl;
+}
+
+
+void Foam::sphCase::evolve()
+{
+    if
+    (
+        nonFinite_ == checkAction::fatal
+     || wallCrossing_ == checkAction::fatal
+     || outsideMesh_ == checkAction::fatal
+    )
+    {
+        // The state before the step, as a fault would write it
+        saveBackup();
+        backup_.time = runTime_.value() - runTime_.deltaTValue();
+        backup_.timeIndex = runTime_.timeIndex() - 1;
+    }
+
+    model_->step(runTime_.deltaTValue());
+
+    const sphModel::stepStatistics& st = model_->statistics();
+    Info<< "Density: iterations mean " << st.meanIterations
+        << " max " << st.density.maxIterations
+        << ", neighbours min " << st.minNeighbours
+        << " mean " << st.meanNeighbours
+        << " max " << st.maxNeighbours;
+    if (st.nRebuilds)
+    {
+        Info<< ", list rebuilds " << st.nRebuilds;
+    }
+    Info<< endl;
+
+    checkStep();
+}
+
+
+void Foam::sphCase::write()
+{
+    const bool atEnd =
+        runTime_.value()
+     >= runTime_.endTime().value() - 0.5*runTime_.deltaTValue();
+    if (runTime_.writeTime() || atEnd)
+    {
+        writeCloud();
+        printTotals(model_->computeTotals());
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,510 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+\*---------------------------------------------------------------------------*/
+
+#include "sphCloudIO.H"
+#include "IOField.H"
+#include "IFstream.H"
+#include "OFstream.H"
+#include "OSspecific.H"
+#include "Time.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+// Not a number, so never taken for a time directory (and not hidden, so
+// that readDir finds it)
+static const Foam::word tmpPrefix("vhSPH-writing-");
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+template<class Type>
+bool readOptionalField
+(
+    const Foam::fvMesh& mesh,
+    const Foam::word& timeName,
+    const Foam::word& cloudName,
+    const Foam::word& name,
+    const Foam::label n,
+    Foam::Field<Type>& result
+)
+{
+    using namespace Foam;
+
+    IOobject io
+    (
+        name,
+        timeName,
+        fileName("lagrangian")/cloudName,
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    const fileName file(io.objectPath());
+    if (!isFile(file))
+    {
+        return false;
+    }
+
+    IOField<Type> fld(io);
+    if (fld.size() != n)
+    {
+        FatalErrorInFunction
+            << "Field " << file << " has " << fld.size()
+            << " values but the cloud has " << n << " particles"
+            << " (from its positions file)" << nl
+            << exit(FatalError);
+    }
+    for (const Type& v : fld)
+    {
+        if (!std::isfinite(mag(v)))
+        {
+            FatalErrorInFunction
+                << "Field " << file << " holds a value that is not finite ("
+                << v << ")" << nl << exit(FatalError);
+        }
+    }
+    result.transfer(fld);
+    return true;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::sphCloudIO::sphCloudIO(const fvMesh& mesh, const word& cloudName)
+:
+    mesh_(mesh),
+    cloudName_(cloudName),
+    writeDir_(),
+    writeTimeName_(),
+    writeFormat_(IOstream::ASCII)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::fileName Foam::sphCloudIO::cloudDir(const word& timeName) const
+{
+    return mesh_.time().path()/timeName/"lagrangian"/cloudName_;
+}
+
+
+Foam::sphCloudIO::contents Foam::sphCloudIO::read
+(
+    const word& timeName,
+    sphCloud& cloud,
+    const scalar depthToDensity
+) const
+{
+    contents result;
+
+    const fileName dir(cloudDir(timeName));
+    const fileName posFile(dir/"positions");
+
+    if (!isDir(dir) || !isFile(posFile))
+    {
+        FatalErrorInFunction
+            << "No cloud '" << cloudName_ << "' at time " << timeName
+            << ": " << posFile << " is missing." << nl
+            << "    Make the initial cloud with sphSetParticles"
+            << " (system/sphSetParticlesDict), or check cloudName in"
+            << " constant/sphProperties." << nl
+            << exit(FatalError);
+    }
+
+    // positions: Cloud<passiveParticle>, entries "(x y z) celli"
+    vectorField x;
+    {
+        IFstream is(posFile);
+        IOobject io
+        (
+            "positions", timeName, fileName("lagrangian")/cloudName_, mesh_,
+            IOobject::NO_READ, IOobject::NO_WRITE, false
+        );
+        if (!is.good() || !io.readHeader(is))
+        {
+            FatalIOErrorInFunction(is)
+                << "Cannot read the FoamFile header of " << posFile << nl
+                << exit(FatalIOError);
+        }
+        if (is.format() != IOstream::ASCII)
+        {
+            FatalIOErrorInFunction(is)
+                << posFile << " is binary; vhSPHFoam reads and writes ASCII"
+                << " positions (lines '(x y z) celli')" << nl
+                << exit(FatalIOError);
+        }
+
+        token firstToken(is);
+        if (!firstToken.isLabel())
+        {
+            FatalIOErrorInFunction(is)
+                << posFile << ": expected the number of particles, found "
+                << firstToken.info() << nl << exit(FatalIOError);
+        }
+        const label n = firstToken.labelToken();
+        if (n < 0)
+        {
+            FatalIOErrorInFunction(is)
+                << posFile << ": negative number of particles " << n << nl
+                << exit(FatalIOError);
+        }
+        x.setSize(n);
+        is.readBegin("positions");
+        for (label i = 0; i < n; ++i)
+        {
+            point p;
+            label celli;
+            is >> p >> celli;
+            if (!is.good() || !std::isfinite(mag(p)))
+            {
+                FatalIOErrorInFunction(is)
+                    << posFile << ": cannot read particle " << i << " of "
+                    << n << " (the file is cut short or malformed, or holds"
+                    << " a value that is not a number)" << nl
+                    << exit(FatalIOError);
+            }
+            x[i] = p;
+        }
+        is.readEnd("positions");
+        if (is.bad())
+        {
+            FatalIOErrorInFunction(is)
+                << posFile << ": the list of " << n << " particles does not"
+                << " end with ')'" << nl << exit(FatalIOError);
+        }
+    }
+
+    const label n = x.size();
+    cloud.setSize(n);
+    cloud.position.transfer(x);
+    result.found = true;
+    result.size = n;
+
+    // mass (required)
+    if (!readOptionalField(mesh_, timeName, cloudName_, "mass", n, cloud.mass))
+    {
+        FatalErrorInFunction
+            << "Missing field " << dir/"mass" << " (particle masses)" << nl
+            << exit(FatalError);
+    }
+
+    // density: rho, else depth (shallow water)
+    if (!readOptionalField(mesh_, timeName, cloudName_, "rho", n, cloud.density))
+    {
+        scalarField depth;
+        if
+        (
+            depthToDensity > 0
+         && readOptionalField(mesh_, timeName, cloudName_, "depth", n, depth)
+        )
+        {
+            cloud.density = depthToDensity*depth;
+        }
+        else
+        {
+            FatalErrorInFunction
+                << "Missing field " << dir/"rho"
+                << (depthToDensity > 0 ? " (or depth)" : "")
+                << " (particle densities, the first guess of the density"
+                << " solution)" << nl << exit(FatalError);
+        }
+    }
+
+    vectorField U;
+    if (readOptionalField(mesh_, timeName, cloudName_, "U", n, U))
+    {
+        cloud.velocity.transfer(U);
+    }
+
+    labelField ids;
+    if (readOptionalField(mesh_, timeName, cloudName_, "origId", n, ids))
+    {
+        cloud.id.transfer(ids);
+    }
+    else
+    {
+        forAll(cloud.id, i) cloud.id[i] = i;
+    }
+    labelField procs;
+    if (readOptionalField(mesh_, timeName, cloudName_, "origProcId", n, procs))
+    {
+        cloud.origProcId.transfer(procs);
+    }
+
+    // The state a restart needs
+    vectorField a;
+    scalarField rhoDot, h;
+    const bool hasA =
+        readOptionalField(mesh_, timeName, cloudName_, "acceleration", n, a);
+    const bool hasRate =
+        readOptionalField(mesh_, timeName, cloudName_, "densityRate", n, rhoDot);
+    const bool hasH =
+        readOptionalField(mesh_, timeName, cloudName_, "smoothingLength", n, h);
+    if (hasA && hasRate && hasH)
+    {
+        cloud.acceleration.transfer(a);
+        cloud.densityRate.transfer(rhoDot);
+        cloud.smoothingLength.transfer(h);
+        result.restartable = true;
+    }
+
+    return result;
+}
+
+
+bool Foam::sphCloudIO::readState
+(
+    const word& timeName,
+    dictionary& state
+) const
+{
+    const fileName file(mesh_.time().path()/timeName/"uniform"/"vhSPHState");
+    if (!isFile(file))
+    {
+        return false;
+    }
+    IFstream is(file);
+    IOobject io
+    (
+        "vhSPHState", timeName, "uniform", mesh_.time(),
+        IOobject::NO_READ, IOobject::NO_WRITE, false
+    );
+    if (!io.readHeader(is))
+    {
+        FatalIOErrorInFunction(is)
+            << "Cannot read " << file << nl << exit(FatalIOError);
+    }
+    state = dictionary(is);
+    return true;
+}
+
+
+void Foam::sphCloudIO::beginWrite
+(
+    const word& timeName,
+    const IOstream::streamFormat fmt
+)
+{
+    writeTimeName_ = timeName;
+    writeFormat_ = fmt;
+    writeDir_ = mesh_.time().path()/(tmpPrefix + timeName);
+    if (isDir(writeDir_))
+    {
+        rmDir(writeDir_);
+    }
+    if
+    (
+        !mkDir(writeDir_/"lagrangian"/cloudName_)
+     || !mkDir(writeDir_/"uniform"/"lagrangian"/cloudName_)
+    )
+    {
+        FatalErrorInFunction
+            << "Cannot create " << writeDir_ << " (disk full or not writable?)"
+            << nl << exit(FatalError);
+    }
+}
+
+
+Foam::autoPtr<Foam::OFstream> Foam::sphCloudIO::openFile
+(
+    const fileName& local,
+    const word& name,
+    const word& className,
+    const IOstream::streamFormat fmt
+) const
+{
+    autoPtr<OFstream> osPtr
+    (
+        new OFstream(writeDir_/local/name, fmt, IOstream::currentVersion)
+    );
+    OFstream& os = *osPtr;
+    if (!os.good())
+    {
+        FatalErrorInFunction
+            << "Cannot open " << os.name() << " for writing" << nl
+            << exit(FatalError);
+    }
+    IOobject io
+    (
+        name, writeTimeName_, local, mesh_.time(),
+        IOobject::NO_READ, IOobject::NO_WRITE, false
+    );
+    io.writeHeader(os, className);
+    return osPtr;
+}
+
+
+void Foam::sphCloudIO::checkStream(const OFstream& os) const
+{
+    if (!os.good())
+    {
+        FatalErrorInFunction
+            << "Writing " << os.name() << " failed (disk full?); the time"
+            << " directory " << writeTimeName_ << " was not written and "
+            << writeDir_ << " can be removed" << nl
+            << exit(FatalError);
+    }
+}
+
+
+void Foam::sphCloudIO::writePositions
+(
+    const vectorField& x,
+    const labelUList& cells
+)
+{
+    autoPtr<OFstream> osPtr
+    (
+        openFile
+        (
+            fileName("lagrangian")/cloudName_, "positions",
+            "Cloud<passiveParticle>", IOstream::ASCII
+        )
+    );
+    OFstream& os = *osPtr;
+    os.precision(17);
+    os << nl << x.size() << nl << token::BEGIN_LIST << nl;
+    forAll(x, i)
+    {
+        os << x[i] << token::SPACE << cells[i] << nl;
+    }
+    os << token::END_LIST << nl;
+    IOobject::writeEndDivider(os);
+    checkStream(os);
+}
+
+
+void Foam::sphCloudIO::writeField(const word& name, const scalarField& fld)
+{
+    autoPtr<OFstream> osPtr
+    (
+        openFile(fileName("lagrangian")/cloudName_, name, "scalarField", writeFormat_)
+    );
+    *osPtr << fld << nl;
+    IOobject::writeEndDivider(*osPtr);
+    checkStream(*osPtr);
+}
+
+
+void Foam::sphCloudIO::writeField(const word& name, const vectorField& fld)
+{
+    autoPtr<OFstream> osPtr
+    (
+        openFile(fileName("lagrangian")/cloudName_, name, "vectorField", writeFormat_)
+    );
+    *osPtr << fld << nl;
+    IOobject::writeEndDivider(*osPtr);
+    checkStream(*osPtr);
+}
+
+
+void Foam::sphCloudIO::writeField(const word& name, const labelField& fld)
+{
+    autoPtr<OFstream> osPtr
+    (
+        openFile(fileName("lagrangian")/cloudName_, name, "labelField", writeFormat_)
+    );
+    *osPtr << fld << nl;
+    IOobject::writeEndDivider(*osPtr);
+    checkStream(*osPtr);
+}
+
+
+void Foam::sphCloudIO::writeDictionary
+(
+    const fileName& local,
+    const word& name,
+    const dictionary& dict
+)
+{
+    mkDir(writeDir_/local);
+    autoPtr<OFstream> osPtr(openFile(local, name, "dictionary", IOstream::ASCII));
+    osPtr->precision(17);
+    dict.write(*osPtr, false);
+    IOobject::writeEndDivider(*osPtr);
+    checkStream(*osPtr);
+}
+
+
+void Foam::sphCloudIO::endWrite()
+{
+    const fileName final(mesh_.time().path()/writeTimeName_);
+
+    if (!isDir(final))
+    {
+        if (!mv(writeDir_, final))
+        {
+            FatalErrorInFunction
+                << "Cannot rename " << writeDir_ << " to " << final << nl
+                << exit(FatalError);
+        }
+    }
+    else
+    {
+        // The time directory exists (other writers, or an earlier run):
+        // replace what this write holds, one sub-directory at a time
+        for (const word& sub : {word("lagrangian"), word("uniform")})
+        {
+            const fileName src(writeDir_/sub);
+            const fileName dst(final/sub);
+            if (sub == "lagrangian")
+            {
+                const fileName dstCloud(dst/cloudName_);
+                if (isDir(dstCloud)) rmDir(dstCloud);
+                mkDir(dst);
+                mv(src/cloudName_, dstCloud);
+            }
+            else
+            {
+                mkDir(dst/"lagrangian");
+                if (isDir(dst/"lagrangian"/cloudName_))
+                {
+                    rmDir(dst/"lagrangian"/cloudName_);
+                }
+                mv(src/"lagrangian"/cloudName_, dst/"lagrangian"/cloudName_);
+                for (const word& f : {word("time"), word("vhSPHState")})
+                {
+                    if (isFile(src/f))
+                    {
+                        rm(dst/f);
+                        mv(src/f, dst/f);
+                    }
+                }
+            }
+        }
+        rmDir(writeDir_);
+    }
+
+    writeDir_.clear();
+    writeTimeName_.clear();
+}
+
+
+Foam::label Foam::sphCloudIO::removeIncomplete(const fileName& casePath)
+{
+    label count = 0;
+    for (const fileName& d : readDir(casePath, fileName::DIRECTORY, false))
+    {
+        if (d.startsWith(tmpPrefix))
+        {
+            WarningInFunction
+                << "Removing " << casePath/d
+                << ", an incomplete write of an interrupted run" << endl;
+            rmDir(casePath/d);
+            ++count;
+        }
+    }
+    return count;
+}
+
+
+// ************************************************************************* //

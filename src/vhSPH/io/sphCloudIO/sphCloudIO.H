@@ -1,0 +1,154 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Class
+    Foam::sphCloudIO
+
+Description
+    Reading and writing a particle cloud in an OpenFOAM case, in the form
+    that foamToVTK, ParaView's OpenFOAM reader, decomposePar and
+    reconstructPar read:
+
+        <time>/lagrangian/<cloud>/positions     Cloud<passiveParticle>, ASCII,
+                                                lines "(x y z) celli", 17 digits
+        <time>/lagrangian/<cloud>/<field>       IOField (scalarField,
+                                                vectorField, labelField)
+        <time>/uniform/lagrangian/<cloud>/cloudProperties  geometry positions;
+        <time>/uniform/time                     as Time writes it
+        <time>/uniform/vhSPHState               exact time, step, energies
+
+    A time directory is written whole into a hidden temporary directory
+    (vhSPH-writing-<time>) and renamed into place, so a run stopped during
+    a write never leaves a time directory that looks complete but is not.
+    Fields are written straight from the cloud's storage (no second copy).
+
+SourceFiles
+    sphCloudIO.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef vhSPH_sphCloudIO_H
+#define vhSPH_sphCloudIO_H
+
+#include "sphCloud.H"
+#include "fvMesh.H"
+#include "dictionary.H"
+#include "OFstream.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class sphCloudIO Declaration
+\*---------------------------------------------------------------------------*/
+
+class sphCloudIO
+{
+    // Private Data
+
+        const fvMesh& mesh_;
+        const word cloudName_;
+
+        //- Directory being written (empty outside a write)
+        fileName writeDir_;
+        word writeTimeName_;
+        IOstream::streamFormat writeFormat_;
+
+
+    // Private Member Functions
+
+        //- Open a file of the current write, with its header
+        autoPtr<OFstream> openFile
+        (
+            const fileName& local,
+            const word& name,
+            const word& className,
+            const IOstream::streamFormat fmt
+        ) const;
+
+        //- Fail with a message naming the file if the stream went bad
+        void checkStream(const OFstream& os) const;
+
+
+public:
+
+    //- What a directory holds
+    struct contents
+    {
+        bool found = false;
+        label size = 0;
+        bool restartable = false;   // acceleration, densityRate, smoothingLength
+    };
+
+
+    // Constructors
+
+        sphCloudIO(const fvMesh& mesh, const word& cloudName);
+
+
+    // Member Functions
+
+        const word& cloudName() const
+        {
+            return cloudName_;
+        }
+
+        //- Directory of the cloud at a time
+        fileName cloudDir(const word& timeName) const;
+
+        //- Read positions (and the fields named) at timeName.  Missing
+        //- required fields, mismatched sizes, bad files: FatalIOError naming
+        //- the file.  depthToDensity: multiply a 'depth' field by it when
+        //- there is no 'rho' (shallow water; 0 to forbid).
+        contents read
+        (
+            const word& timeName,
+            sphCloud& cloud,
+            const scalar depthToDensity
+        ) const;
+
+        //- Read uniform/vhSPHState at timeName, if present
+        bool readState(const word& timeName, dictionary& state) const;
+
+
+        // Writing (begin, fields, end)
+
+            //- Start writing time timeName in the temporary directory
+            void beginWrite(const word& timeName, const IOstream::streamFormat fmt);
+
+            //- Positions (ASCII, 17 digits) with the cell of each particle
+            void writePositions(const vectorField& x, const labelUList& cells);
+
+            void writeField(const word& name, const scalarField& fld);
+            void writeField(const word& name, const vectorField& fld);
+            void writeField(const word& name, const labelField& fld);
+
+            //- A dictionary file below the time directory (e.g. "uniform")
+            void writeDictionary
+            (
+                const fileName& local,
+                const word& name,
+                const dictionary& dict
+            );
+
+            //- Rename the temporary directory into place
+            void endWrite();
+
+            //- Remove temporary directories left by an interrupted run
+            static label removeIncomplete(const fileName& casePath);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
