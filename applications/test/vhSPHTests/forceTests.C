@@ -128,6 +128,19 @@ TEST_CASE("forces are the exact gradient of the internal energy", "[forces]")
                     forceEnergyMismatch(tm, labelList({0, 1, 9, 10, 33, 79}), 1e-4*dx);
                 WARN("2-D " << kernel << " " << hMode << " wall+periodic: max |FD - T|/max|T| = " << err);
             }
+            SECTION("2-D symmetry plane, periodic, " + kernel + " " + hMode)
+            {
+                testModel tm
+                (
+                    props(2, kernel, hMode, " periodic { y (0 1.0); }"),
+                    "back { type symmetryPlane; point (0 0 0); normal (1 0 0); }",
+                    vector(0, 0, -9.81)
+                );
+                fillLattice(tm.cloud(), 2, labelVector(8, 10, 1), dx, 1000, 0.15);
+                const scalar err =
+                    forceEnergyMismatch(tm, labelList({0, 1, 9, 10, 33, 79}), 1e-4*dx);
+                WARN("2-D " << kernel << " " << hMode << " symmetry+periodic: max |FD - T|/max|T| = " << err);
+            }
             SECTION("2-D circle wall, " + kernel + " " + hMode)
             {
                 testModel tm
@@ -146,31 +159,46 @@ TEST_CASE("forces are the exact gradient of the internal energy", "[forces]")
 }
 
 
-TEST_CASE("neighbour lists equal brute force for varying radii and periodic sides", "[neighbours]")
+TEST_CASE("neighbour lists equal brute force for varying radii, periodic images and mirrors", "[neighbours]")
 {
     Random rnd(99);
     for (const label dim : {1, 2, 3})
     {
-        for (const bool periodic : {false, true})
+        for (const word& setup : {word("free"), word("periodic"), word("mirror")})
         {
+            if (setup == "mirror" && dim == 1) continue;
             const label n = dim == 1 ? 200 : dim == 2 ? 800 : 1500;
             vectorField x(n, Zero);
             scalarField R(n);
             labelList ids(n);
             periodicBox box;
-            for (label k = 0; k < dim; ++k)
+            List<Pair<vector>> mirrors;
+            if (setup == "periodic")
             {
-                if (periodic) box.length[k] = 1;
+                for (label k = 0; k < dim; ++k) box.length[k] = 1;
             }
+            if (setup == "mirror")
+            {
+                box.length[1] = 1;       // periodic in y, mirror at x = 0
+                mirrors.append(Pair<vector>(Zero, vector(1, 0, 0)));
+            }
+            const scalar base = dim == 1 ? 0.01 : dim == 2 ? 0.02 : 0.04;
             for (label i = 0; i < n; ++i)
             {
                 for (label k = 0; k < dim; ++k) x[i][k] = rnd.sample01<scalar>();
                 // radii varying ten times across the cloud
-                R[i] = (dim == 1 ? 0.01 : dim == 2 ? 0.02 : 0.04)*(1 + 9*x[i][0]);
+                R[i] = base*(1 + 9*x[i][0]);
                 ids[i] = n - i;
             }
-            neighbourSearch search(dim, box, 8);
+            if (setup == "periodic")
+            {
+                // a few radii beyond half the periodic length
+                R[0] = 0.7;
+                R[1] = 0.55;
+            }
+            neighbourSearch search(dim, box, mirrors, 8);
             search.build(x, R, ids);
+            const List<imageTransform>& images = search.images();
 
             List<labelHashSet> found(n);
             search.forAllParticles
@@ -180,22 +208,32 @@ TEST_CASE("neighbour lists equal brute force for varying radii and periodic side
                     for (label k = 0; k < nn; ++k) found[i].insert(nb[k]);
                 }
             );
-            label mismatches = 0, pairs = 0;
+            label mismatches = 0, pairs = 0, imagePairs = 0;
             for (label i = 0; i < n; ++i)
             {
                 for (label j = 0; j < n; ++j)
                 {
-                    if (i == j) continue;
-                    vector d = x[j] - x[i];
-                    box.wrap(d);
-                    const scalar Rmax = max(R[i], R[j]);
-                    const bool expected = magSqr(d) < Rmax*Rmax;
-                    if (expected) ++pairs;
-                    if (expected != found[i].found(j)) ++mismatches;
+                    forAll(images, k)
+                    {
+                        if (i == j && k == 0) continue;
+                        vector d = images[k].apply(x[j]) - x[i];
+                        for (label c = dim; c < 3; ++c) d[c] = 0;
+                        const scalar Rmax = max(R[i], R[j]);
+                        const bool expected = magSqr(d) < Rmax*Rmax;
+                        if (expected)
+                        {
+                            ++pairs;
+                            if (k) ++imagePairs;
+                        }
+                        const label entry = j | (k << neighbourSearch::imageShift);
+                        if (expected != found[i].found(entry)) ++mismatches;
+                    }
                 }
             }
-            INFO("dim " << dim << " periodic " << periodic << " pairs " << pairs);
+            INFO("dim " << dim << " " << setup << " pairs " << pairs
+                << " through images " << imagePairs << " images " << images.size());
             CHECK(pairs > n);
+            if (setup != "free") CHECK(imagePairs > 0);
             CHECK(mismatches == 0);
             CHECK(search.nPairs() == pairs);
         }

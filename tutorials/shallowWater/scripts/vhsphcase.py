@@ -86,3 +86,57 @@ class Case:
             if os.path.isfile(p):
                 data[name] = read_field(p)
         return data
+
+
+def read_probes(case_path, name, field):
+    """Time series of an sphProbes function object: (t, values[nt, nprobe(, 3)]).
+    Joins the start-time folders of restarted runs."""
+    base = os.path.join(case_path, "postProcessing", name)
+    rows = {}
+    if not os.path.isdir(base):
+        raise FileNotFoundError(base)
+    for start in sorted(os.listdir(base), key=lambda s: float(s)):
+        path = os.path.join(base, start, field)
+        if not os.path.isfile(path):
+            continue
+        with open(path) as f:
+            for line in f:
+                if line.startswith("#") or not line.strip():
+                    continue
+                parts = line.replace("(", " ").replace(")", " ").split()
+                rows[float(parts[0])] = [float(v) for v in parts[1:]]
+    t = np.array(sorted(rows))
+    v = np.array([rows[k] for k in t])
+    return t, v
+
+
+def cubic_spline_2d(q):
+    return np.where(q < 1, 1 - 1.5*q**2 + 0.75*q**3,
+                    np.where(q < 2, 0.25*(2 - q)**3, 0))*10/(7*np.pi)
+
+
+def interpolate(cloud, points, field, dim=2, periodic=None, kernel=None):
+    """Shepard-normalised SPH interpolation of a particle field at points
+    (cubic spline kernel in 2-D by default), with periodic lengths
+    periodic = (Lx, Ly) (0 for none)."""
+    p = cloud["positions"]
+    h = cloud["smoothingLength"]
+    V = cloud["mass"]/cloud["rho"]
+    f = cloud[field]
+    kernel = kernel or cubic_spline_2d
+    out = []
+    for q in points:
+        d = p[:, :dim] - np.asarray(q)[:dim]
+        if periodic is not None:
+            for k, L in enumerate(periodic):
+                if L > 0:
+                    d[:, k] -= L*np.round(d[:, k]/L)
+        r = np.sqrt((d**2).sum(axis=1))
+        W = kernel(r/h)/h**dim
+        w = V*W
+        s = w.sum()
+        if f.ndim == 1:
+            out.append((w*f).sum()/s if s > 0 else np.nan)
+        else:
+            out.append((w[:, None]*f).sum(axis=0)/s if s > 0 else np.full(f.shape[1], np.nan))
+    return np.array(out)

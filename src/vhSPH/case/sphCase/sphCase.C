@@ -64,6 +64,7 @@ Foam::sphCase::sphCase(Time& runTime, const fvMesh& mesh)
     g_(readGravity()),
     cloudName_(properties_.getOrDefault<word>("cloudName", "sphCloud")),
     model_(),
+    registration_(),
     io_(mesh, cloudName_),
     adjustTimeStep_(false),
     maxCo_(0.3),
@@ -95,6 +96,7 @@ Foam::sphCase::sphCase(Time& runTime, const fvMesh& mesh)
     (
         new sphModel(properties_, g_, wallsDict_, mesh.bounds(), &mesh)
     );
+    registration_.reset(new sphModelObject(mesh, cloudName_, *model_));
 
     // Checks
     if (properties_.found("checks", keyType::LITERAL))
@@ -279,7 +281,7 @@ void Foam::sphCase::checkInitialCloud() const
         scalarField reach(n, GREAT);
         wallContacts contacts;
         model.walls().build(cloud.position, reach, contacts);
-        const sphWalls::crossing c = model.walls().behind(contacts);
+        const sphWalls::crossing c = model.walls().behind(contacts, cloud.position);
         if (c.count)
         {
             FatalErrorInFunction

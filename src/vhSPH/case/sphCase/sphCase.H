@@ -46,6 +46,7 @@ SourceFiles
 #include "fvMesh.H"
 #include "IOdictionary.H"
 #include "clockTime.H"
+#include "sphModelObject.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -85,6 +86,9 @@ private:
 
         //- The model
         autoPtr<sphModel> model_;
+
+        //- Its entry in the registry (for function objects)
+        autoPtr<sphModelObject> registration_;
 
         //- Reading and writing the cloud
         sphCloudIO io_;

@@ -53,19 +53,37 @@ class sphInteractionsImpl
 
     // Private Member Functions
 
-        //- Separation x_J - x_I in the first Dim directions (minimum image)
-        static inline vector separation
+        //- Decode a list entry: the neighbour's index, and the separation
+        //- T(x_J) - x_I through its image T, in the first Dim directions
+        static inline label neighbour
         (
-            const point& xj,
+            const label entry,
             const point& xi,
-            const periodicBox& periodic
+            const vectorField& x,
+            const List<imageTransform>& images,
+            vector& d
         )
         {
-            vector d(xj.x() - xi.x(), 0, 0);
-            if (Dim > 1) d.y() = xj.y() - xi.y();
-            if (Dim > 2) d.z() = xj.z() - xi.z();
-            periodic.wrap(d);
-            return d;
+            const label j = neighbourSearch::index(entry);
+            const label k = neighbourSearch::image(entry);
+            const point xj = k == 0 ? x[j] : images[k].apply(x[j]);
+            d.x() = xj.x() - xi.x();
+            d.y() = Dim > 1 ? xj.y() - xi.y() : 0;
+            d.z() = Dim > 2 ? xj.z() - xi.z() : 0;
+            return j;
+        }
+
+        //- The velocity of a neighbour seen through its image
+        static inline vector neighbourVelocity
+        (
+            const label entry,
+            const label j,
+            const vectorField& U,
+            const List<imageTransform>& images
+        )
+        {
+            const label k = neighbourSearch::image(entry);
+            return k == 0 ? U[j] : images[k].applyVector(U[j]);
         }
 
         static inline scalar magSqr(const vector& d)
@@ -187,7 +205,7 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
     const label n = cloud.size();
     const vectorField& x = cloud.position;
     const scalarField& m = cloud.mass;
-    const periodicBox& periodic = neighbours.periodic();
+    const List<imageTransform>& images = neighbours.images();
 
     scalarField& rho = cloud.density;
     scalarField& h = cloud.smoothingLength;
@@ -223,8 +241,9 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
                 count = 0;
                 for (label k = 0; k < nNbrs; ++k)
                 {
-                    const label j = nbrs[k];
-                    const scalar r2 = magSqr(separation(x[j], xi, periodic));
+                    vector d;
+                    const label j = neighbour(nbrs[k], xi, x, images, d);
+                    const scalar r2 = magSqr(d);
                     if (r2 < support2)
                     {
                         const scalar r = std::sqrt(r2);
@@ -336,7 +355,7 @@ void Foam::sphInteractionsImpl<Shape>::internalForces
     const scalarField& m = cloud.mass;
     const scalarField& rho = cloud.density;
     const scalarField& h = cloud.smoothingLength;
-    const periodicBox& periodic = neighbours.periodic();
+    const List<imageTransform>& images = neighbours.images();
 
     accel.setSize(n);
     rhoDot.setSize(n);
@@ -366,8 +385,8 @@ void Foam::sphInteractionsImpl<Shape>::internalForces
 
             for (label k = 0; k < nNbrs; ++k)
             {
-                const label j = nbrs[k];
-                const vector d = separation(x[j], xi, periodic);
+                vector d;
+                const label j = neighbour(nbrs[k], xi, x, images, d);
                 const scalar r2 = magSqr(d);
                 const scalar support2j = 4*h[j]*h[j];
                 if (r2 >= support2i && r2 >= support2j)
@@ -382,7 +401,8 @@ void Foam::sphInteractionsImpl<Shape>::internalForces
                 a += (m[j]*(Q[j]*wji + Qi*wij))*d;
 
                 // eq. (25): sum_J m_J grad W_I(x_J) . (v_J - v_I)
-                divergence += m[j]*wij*(d & (v[j] - vi));
+                divergence +=
+                    m[j]*wij*(d & (neighbourVelocity(nbrs[k], j, v, images) - vi));
             }
 
             // Wall contact force (42): +Q_I rho_I grad Gamma, along n
@@ -413,7 +433,7 @@ void Foam::sphInteractionsImpl<Shape>::viscousStress
     const scalarField& m = cloud.mass;
     const scalarField& rho = cloud.density;
     const scalarField& h = cloud.smoothingLength;
-    const periodicBox& periodic = neighbours.periodic();
+    const List<imageTransform>& images = neighbours.images();
 
     B.resize(n);
     S.resize(n);
@@ -434,8 +454,8 @@ void Foam::sphInteractionsImpl<Shape>::viscousStress
             Matrix L = Matrix::Zero();
             for (label k = 0; k < nNbrs; ++k)
             {
-                const label j = nbrs[k];
-                const vector d = separation(x[j], xi, periodic);
+                vector d;
+                const label j = neighbour(nbrs[k], xi, x, images, d);
                 const scalar r2 = magSqr(d);
                 if (r2 >= support2)
                 {
@@ -445,7 +465,8 @@ void Foam::sphInteractionsImpl<Shape>::viscousStress
                     (m[j]/rho[j])*K::dWdrOverR(std::sqrt(r2), invHi);
                 const Vector de = toEigen(d);
                 M.noalias() -= Vw*(de*de.transpose());
-                L.noalias() -= Vw*((toEigen(U[j]) - vi)*de.transpose());
+                L.noalias() -=
+                    Vw*((toEigen(neighbourVelocity(nbrs[k], j, U, images)) - vi)*de.transpose());
             }
 
             // Linear consistency: B = M^-1 where M is well conditioned
@@ -488,7 +509,7 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::newtonianViscosity
     const scalarField& m = cloud.mass;
     const scalarField& rho = cloud.density;
     const scalarField& h = cloud.smoothingLength;
-    const periodicBox& periodic = neighbours.periodic();
+    const List<imageTransform>& images = neighbours.images();
 
     std::vector<Matrix> B, S;
     scalarField potential;
@@ -509,8 +530,8 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::newtonianViscosity
             Vector T = Vector::Zero();
             for (label k = 0; k < nNbrs; ++k)
             {
-                const label j = nbrs[k];
-                const vector d = separation(x[j], xi, periodic);
+                vector d;
+                const label j = neighbour(nbrs[k], xi, x, images, d);
                 const scalar r2 = magSqr(d);
                 const scalar support2j = 4*h[j]*h[j];
                 if (r2 >= support2i && r2 >= support2j)
@@ -522,7 +543,23 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::newtonianViscosity
                 if (r2 < support2j)
                 {
                     const scalar wji = K::dWdrOverR(r, 1/h[j]);
-                    T.noalias() += (Vi*wji)*(S[j]*(B[j]*de));
+                    const imageTransform& Tk =
+                        images[neighbourSearch::image(nbrs[k])];
+                    if (Tk.identityA)
+                    {
+                        T.noalias() += (Vi*wji)*(S[j]*(B[j]*de));
+                    }
+                    else
+                    {
+                        // A mirror image: its stress and gradient matrix are
+                        // the reflections A S A^T, A B A^T
+                        Matrix A;
+                        for (int a = 0; a < Dim; ++a)
+                            for (int b = 0; b < Dim; ++b)
+                                A(a, b) = Tk.A(a, b);
+                        T.noalias() +=
+                            (Vi*wji)*(A*S[j]*A.transpose()*(A*B[j]*A.transpose()*de));
+                    }
                 }
                 if (r2 < support2i)
                 {
@@ -587,7 +624,7 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::artificialViscosity
     const scalarField& rho = cloud.density;
     const scalarField& h = cloud.smoothingLength;
     const scalarField& c = cloud.soundSpeed;
-    const periodicBox& periodic = neighbours.periodic();
+    const List<imageTransform>& images = neighbours.images();
 
     scalarField power(n, Zero);
 
@@ -603,8 +640,8 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::artificialViscosity
             vector a(Zero);
             for (label k = 0; k < nNbrs; ++k)
             {
-                const label j = nbrs[k];
-                const vector d = separation(x[j], xi, periodic);
+                vector d;
+                const label j = neighbour(nbrs[k], xi, x, images, d);
                 const scalar r2 = magSqr(d);
                 const scalar support2j = 4*h[j]*h[j];
                 if (r2 >= support2i && r2 >= support2j)
@@ -613,7 +650,8 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::artificialViscosity
                 }
 
                 // v_IJ . x_IJ = (v_I - v_J) . (x_I - x_J) = -(v_I - v_J) . d
-                const scalar vx = -((vi - U[j]) & d);
+                const scalar vx =
+                    -((vi - neighbourVelocity(nbrs[k], j, U, images)) & d);
                 if (vx >= 0)
                 {
                     continue;

@@ -128,7 +128,7 @@ Foam::sphModel::sphModel
     bodyForce_(inPlane(g)),
     periodic_(readPeriodic(dict, bounds, dim_)),
     cloud_(),
-    search_(dim_, periodic_),
+    search_(dim_, periodic_, walls_.mirrors()),
     contacts_(),
     searchRadius_(),
     dissipated_(0),
@@ -192,14 +192,14 @@ void Foam::sphModel::buildLists()
 
     for (direction k = 0; k < 3; ++k)
     {
-        if (periodic_.length[k] > 0 && periodic_.length[k] <= 2*maxRadius)
+        if (periodic_.length[k] > 0 && periodic_.length[k] <= maxRadius)
         {
             FatalErrorInFunction
                 << "Periodic length " << periodic_.length[k]
                 << " in direction " << label(k)
-                << " is not more than twice the largest kernel radius "
-                << maxRadius << "; make the periodic box longer"
-                << exit(FatalError);
+                << " is not more than the largest kernel radius "
+                << maxRadius << " (2h(1 + margin)); make the periodic box"
+                << " longer" << exit(FatalError);
         }
     }
 
@@ -275,7 +275,7 @@ void Foam::sphModel::collectStatistics()
     }
     stats_.meanNeighbours = n ? sumNbrs/n : 0;
     stats_.meanIterations = n ? sumIter/n : 0;
-    stats_.behindWall = walls_.behind(contacts_);
+    stats_.behindWall = walls_.behind(contacts_, cloud_.position);
 }
 
 

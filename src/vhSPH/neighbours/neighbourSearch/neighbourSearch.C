@@ -17,18 +17,77 @@ Foam::neighbourSearch::neighbourSearch
 (
     const label dim,
     const periodicBox& periodic,
+    const List<Pair<vector>>& mirrors,
     const label leafSize
 )
 :
     dim_(dim),
     leafSize_(leafSize),
     periodic_(periodic),
+    images_(),
     order_(),
     nodes_(),
     leaves_(),
     chunks_(),
     nPairs_(0)
-{}
+{
+    // Periodic shifts: each periodic direction by 0, +L, -L
+    List<vector> shifts(1, Zero);
+    for (direction k = 0; k < 3; ++k)
+    {
+        const scalar L = periodic_.length[k];
+        if (L > 0)
+        {
+            List<vector> more;
+            for (const vector& s : shifts)
+            {
+                for (const scalar f : {0.0, 1.0, -1.0})
+                {
+                    vector t(s);
+                    t[k] += f*L;
+                    more.append(t);
+                }
+            }
+            shifts.transfer(more);
+        }
+    }
+
+    // Mirror products: none, each plane, each ordered pair of planes
+    List<imageTransform> reflections(1, imageTransform());
+    List<imageTransform> single;
+    for (const Pair<vector>& m : mirrors)
+    {
+        single.append(imageTransform::mirror(m.first(), m.second()));
+    }
+    reflections.append(single);
+    forAll(single, a)
+    {
+        forAll(single, b)
+        {
+            if (a != b)
+            {
+                reflections.append(single[b].after(single[a]));
+            }
+        }
+    }
+
+    for (const imageTransform& r : reflections)
+    {
+        for (const vector& s : shifts)
+        {
+            imageTransform shift;
+            shift.b = s;
+            images_.append(shift.after(r));
+        }
+    }
+
+    if (images_.size() > maxImages)
+    {
+        FatalErrorInFunction
+            << images_.size() << " periodic and mirror images; at most "
+            << maxImages << " (fewer symmetry planes?)" << exit(FatalError);
+    }
+}
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -116,24 +175,15 @@ Foam::label Foam::neighbourSearch::buildNode
 
 inline Foam::scalar Foam::neighbourSearch::boxDistanceSqr
 (
-    const node& a,
+    const point& aMin,
+    const point& aMax,
     const node& b
 ) const
 {
     scalar d2 = 0;
     for (direction k = 0; k < dim_; ++k)
     {
-        scalar gap = max(a.bbMin[k] - b.bbMax[k], b.bbMin[k] - a.bbMax[k]);
-        const scalar L = periodic_.length[k];
-        if (L > 0)
-        {
-            // Images of b shifted by +L and -L
-            const scalar gapPlus =
-                max(a.bbMin[k] - (b.bbMax[k] + L), (b.bbMin[k] + L) - a.bbMax[k]);
-            const scalar gapMinus =
-                max(a.bbMin[k] - (b.bbMax[k] - L), (b.bbMin[k] - L) - a.bbMax[k]);
-            gap = min(gap, min(gapPlus, gapMinus));
-        }
+        const scalar gap = max(aMin[k] - b.bbMax[k], b.bbMin[k] - aMax[k]);
         if (gap > 0)
         {
             d2 += gap*gap;
@@ -167,6 +217,13 @@ void Foam::neighbourSearch::build
     {
         chunks_.clear();
         return;
+    }
+
+    if (n > indexMask)
+    {
+        FatalErrorInFunction
+            << n << " particles: at most " << indexMask << " per process"
+            << exit(FatalError);
     }
 
     buildNode(x, radius, ids, 0, n);
@@ -215,69 +272,124 @@ void Foam::neighbourSearch::build
         DynamicList<point> candPos(256);
         DynamicList<scalar> candRadius(256);
 
+        // Per particle of a leaf, its neighbours over all images (kept
+        // between leaves so that nothing is allocated per particle)
+        List<DynamicList<label>> found(leafSize_ + 1);
+
         for (label leafi = leafBegin; leafi < leafEnd; ++leafi)
         {
             const node& L = nodes[leaves_[leafi]];
+            const label nLeaf = L.end - L.begin;
 
-            // Leaves within reach of this leaf
-            candidateLeaves.clear();
-            stack.clear();
-            stack.append(0);
-            while (stack.size())
+            for (label k = 0; k < nLeaf; ++k)
             {
-                const node& N = nodes[stack.remove()];
-                const scalar reach = max(L.maxRadius, N.maxRadius);
-                if (boxDistanceSqr(L, N) >= reach*reach)
+                found[k].clear();
+            }
+
+            forAll(images_, imagei)
+            {
+                const imageTransform& T = images_[imagei];
+
+                // The leaf's box mapped back by the image
+                point lo, hi;
+                if (imagei == 0)
                 {
-                    continue;
-                }
-                if (N.left < 0)
-                {
-                    candidateLeaves.append(&N - nodes.cdata());
+                    lo = L.bbMin;
+                    hi = L.bbMax;
                 }
                 else
                 {
-                    stack.append(N.right);
-                    stack.append(N.left);
+                    lo = point::uniform(GREAT);
+                    hi = point::uniform(-GREAT);
+                    for (label c = 0; c < 8; ++c)
+                    {
+                        const point corner
+                        (
+                            (c & 1) ? L.bbMax.x() : L.bbMin.x(),
+                            (c & 2) ? L.bbMax.y() : L.bbMin.y(),
+                            (c & 4) ? L.bbMax.z() : L.bbMin.z()
+                        );
+                        const point p = T.inverse(corner);
+                        lo = min(lo, p);
+                        hi = max(hi, p);
+                    }
+                    const scalar reach = max(L.maxRadius, nodes[0].maxRadius);
+                    if (boxDistanceSqr(lo, hi, nodes[0]) >= reach*reach)
+                    {
+                        continue;
+                    }
                 }
-            }
 
-            // Gather candidates in tree order
-            candIndex.clear();
-            candPos.clear();
-            candRadius.clear();
-            for (const label nodej : candidateLeaves)
-            {
-                const node& N = nodes[nodej];
-                for (label k = N.begin; k < N.end; ++k)
+                // Leaves within reach
+                candidateLeaves.clear();
+                stack.clear();
+                stack.append(0);
+                while (stack.size())
                 {
-                    const label j = order[k];
-                    candIndex.append(j);
-                    candPos.append(x[j]);
-                    candRadius.append(radius[j]);
+                    const node& N = nodes[stack.remove()];
+                    const scalar reach = max(L.maxRadius, N.maxRadius);
+                    if (boxDistanceSqr(lo, hi, N) >= reach*reach)
+                    {
+                        continue;
+                    }
+                    if (N.left < 0)
+                    {
+                        candidateLeaves.append(&N - nodes.cdata());
+                    }
+                    else
+                    {
+                        stack.append(N.right);
+                        stack.append(N.left);
+                    }
+                }
+                if (candidateLeaves.empty())
+                {
+                    continue;
+                }
+
+                // Gather candidates in tree order
+                candIndex.clear();
+                candPos.clear();
+                candRadius.clear();
+                for (const label nodej : candidateLeaves)
+                {
+                    const node& N = nodes[nodej];
+                    for (label k = N.begin; k < N.end; ++k)
+                    {
+                        const label j = order[k];
+                        candIndex.append(j);
+                        candPos.append(x[j]);
+                        candRadius.append(radius[j]);
+                    }
+                }
+                const label nCand = candIndex.size();
+                const label code = imagei << imageShift;
+
+                for (label k = L.begin; k < L.end; ++k)
+                {
+                    const label i = order[k];
+                    const point xi = imagei == 0 ? x[i] : T.inverse(x[i]);
+                    const scalar Ri = radius[i];
+                    DynamicList<label>& out = found[k - L.begin];
+
+                    for (label c2 = 0; c2 < nCand; ++c2)
+                    {
+                        const vector d = candPos[c2] - xi;
+                        scalar r2 = d.x()*d.x();
+                        if (dim > 1) r2 += d.y()*d.y();
+                        if (dim > 2) r2 += d.z()*d.z();
+                        const scalar R = max(Ri, candRadius[c2]);
+                        if (r2 < R*R && (imagei != 0 || candIndex[c2] != i))
+                        {
+                            out.append(candIndex[c2] | code);
+                        }
+                    }
                 }
             }
-            const label nCand = candIndex.size();
 
             for (label k = L.begin; k < L.end; ++k)
             {
-                const label i = order[k];
-                const point& xi = x[i];
-                const scalar Ri = radius[i];
-
-                for (label c2 = 0; c2 < nCand; ++c2)
-                {
-                    vector d = candPos[c2] - xi;
-                    periodic_.wrap(d);
-                    scalar r2 = d.x()*d.x();
-                    if (dim > 1) r2 += d.y()*d.y();
-                    if (dim > 2) r2 += d.z()*d.z();
-                    const scalar R = max(Ri, candRadius[c2]);
-                    if (r2 < R*R && candIndex[c2] != i)
-                    {
-                        ch.neighbours.append(candIndex[c2]);
-                    }
-                }
+                ch.neighbours.append(found[k - L.begin]);
                 ch.offsets[k - ch.begin + 1] = ch.neighbours.size();
             }
         }

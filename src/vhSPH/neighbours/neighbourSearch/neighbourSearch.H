@@ -19,8 +19,11 @@ Description
     O(log N + neighbours) however much the radius varies across the cloud
     (where a cell list sized by the largest radius does not).
 
-    Periodic directions use the minimum image; their lengths must exceed
-    twice the largest radius.
+    Periodic directions and symmetry planes enter as images of the cloud
+    (imageTransform): a list entry holds the neighbour's index and the image
+    it is seen through (index | image << imageShift), so that a particle
+    may see several periodic images of another, or its own, as long as the
+    radius is below the periodic length.
 
     The tree order is a pure function of the particle positions and ids
     (ties broken by id, leaves sorted by id), and the lists of each particle
@@ -42,6 +45,8 @@ SourceFiles
 #include "labelField.H"
 #include "DynamicList.H"
 #include "boundBox.H"
+#include "tensor.H"
+#include "Pair.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -63,20 +68,6 @@ struct periodicBox
         return length.x() > 0 || length.y() > 0 || length.z() > 0;
     }
 
-    //- Minimum-image separation, in place (no-op in non-periodic directions)
-    inline void wrap(vector& d) const
-    {
-        for (direction k = 0; k < 3; ++k)
-        {
-            const scalar L = length[k];
-            if (L > 0)
-            {
-                if (d[k] > 0.5*L) d[k] -= L;
-                else if (d[k] < -0.5*L) d[k] += L;
-            }
-        }
-    }
-
     //- Put a point back into the box [origin, origin + length)
     inline void wrapPoint(point& p) const
     {
@@ -95,12 +86,68 @@ struct periodicBox
 
 
 /*---------------------------------------------------------------------------*\
+                     Class imageTransform Declaration
+\*---------------------------------------------------------------------------*/
+
+//- An image of the cloud: x -> A x + b with A orthogonal (the identity, a
+//  reflection in a symmetry plane, or a product of two) and b a shift
+//  (periodic lengths and the reflections' offsets)
+struct imageTransform
+{
+    tensor A = tensor::I;
+    vector b = Zero;
+    bool identityA = true;
+
+    inline point apply(const point& x) const
+    {
+        return identityA ? x + b : (A & x) + b;
+    }
+
+    inline vector applyVector(const vector& v) const
+    {
+        return identityA ? v : (A & v);
+    }
+
+    //- The inverse map, A^T (y - b)
+    inline point inverse(const point& y) const
+    {
+        return identityA ? y - b : (A.T() & (y - b));
+    }
+
+    //- Reflection in the plane through p with unit normal n
+    static imageTransform mirror(const point& p, const vector& n)
+    {
+        imageTransform t;
+        t.A = tensor::I - 2*(n*n);
+        t.b = 2*(p & n)*n;
+        t.identityA = false;
+        return t;
+    }
+
+    //- This after other: x -> this(other(x))
+    imageTransform after(const imageTransform& other) const
+    {
+        imageTransform t;
+        t.A = A & other.A;
+        t.b = (A & other.b) + b;
+        t.identityA = identityA && other.identityA;
+        return t;
+    }
+};
+
+
+/*---------------------------------------------------------------------------*\
                        Class neighbourSearch Declaration
 \*---------------------------------------------------------------------------*/
 
 class neighbourSearch
 {
 public:
+
+    //- Bits of a list entry that hold the particle index
+    static constexpr int imageShift = 25;
+    static constexpr label indexMask = (label(1) << imageShift) - 1;
+    static constexpr label maxImages = 64;
 
     //- Tree node
     struct node
@@ -137,6 +184,9 @@ private:
         //- Periodic directions
         periodicBox periodic_;
 
+        //- The images: 0 is the identity
+        List<imageTransform> images_;
+
         //- Particle index of each tree position
         labelList order_;
 
@@ -165,18 +215,26 @@ private:
             const label end
         );
 
-        //- Squared distance between two boxes (minimum image)
-        inline scalar boxDistanceSqr(const node& a, const node& b) const;
+        //- Squared distance between two boxes
+        inline scalar boxDistanceSqr
+        (
+            const point& aMin,
+            const point& aMax,
+            const node& b
+        ) const;
 
 
 public:
 
     // Constructors
 
+        //- For dim directions, periodic directions and symmetry planes
+        //- (point, unit normal pairs)
         neighbourSearch
         (
             const label dim,
             const periodicBox& periodic,
+            const List<Pair<vector>>& mirrors = List<Pair<vector>>(),
             const label leafSize = 12
         );
 
@@ -214,6 +272,24 @@ public:
         const periodicBox& periodic() const
         {
             return periodic_;
+        }
+
+        //- The images of the cloud (0: the cloud itself)
+        const List<imageTransform>& images() const
+        {
+            return images_;
+        }
+
+        //- Particle index of a list entry
+        static inline label index(const label entry)
+        {
+            return entry & indexMask;
+        }
+
+        //- Image of a list entry
+        static inline label image(const label entry)
+        {
+            return label(unsigned(entry) >> imageShift);
         }
 
         //- Memory held by the lists and the tree [bytes]

@@ -14,6 +14,9 @@ Description
                      cylinder along z)
       - polygon      closed polygon, fluid inside or outside
       - meshPatches  the planar patches of the background mesh
+      - symmetryPlane  a mirror: the particles near it see their mirror
+                     images (no gamma correction); exact for a plane, as the
+                     paper treats the wall of its dam break
 
     contacts() gives, for every particle within reach of the wall, the
     signed distance y (positive on the fluid side, eq. 7) and the unit normal
@@ -34,6 +37,7 @@ SourceFiles
 #include "DynamicList.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
+#include "Pair.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -124,6 +128,18 @@ public:
         const word& name() const
         {
             return name_;
+        }
+
+        //- Whether the wall is a symmetry plane (mirror images, no gamma)
+        virtual bool isMirror() const
+        {
+            return false;
+        }
+
+        //- A symmetry plane's point and unit normal into the fluid
+        virtual Pair<vector> mirrorPlane() const
+        {
+            return Pair<vector>(Zero, Zero);
         }
 
         //- Append the contacts of every particle closer than reach[i]

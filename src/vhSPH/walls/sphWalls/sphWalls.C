@@ -85,12 +85,49 @@ void Foam::sphWalls::build
 }
 
 
+Foam::List<Foam::Pair<Foam::vector>> Foam::sphWalls::mirrors() const
+{
+    List<Pair<vector>> result;
+    for (const sphWall& w : walls_)
+    {
+        if (w.isMirror())
+        {
+            result.append(w.mirrorPlane());
+        }
+    }
+    return result;
+}
+
+
 Foam::sphWalls::crossing Foam::sphWalls::behind
 (
-    const wallContacts& contacts
+    const wallContacts& contacts,
+    const vectorField& x
 ) const
 {
     crossing result;
+    forAll(walls_, w)
+    {
+        if (!walls_[w].isMirror())
+        {
+            continue;
+        }
+        const Pair<vector> plane(walls_[w].mirrorPlane());
+        forAll(x, i)
+        {
+            const scalar y = (x[i] - plane.first()) & plane.second();
+            if (y < 0)
+            {
+                ++result.count;
+                if (result.particle < 0 || y < result.distance)
+                {
+                    result.particle = i;
+                    result.wall = w;
+                    result.distance = y;
+                }
+            }
+        }
+    }
     const label n = contacts.offsets.size() - 1;
     for (label i = 0; i < n; ++i)
     {

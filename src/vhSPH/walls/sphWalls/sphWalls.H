@@ -96,8 +96,16 @@ public:
             wallContacts& result
         ) const;
 
-        //- Particles behind a wall (negative distance) in the contacts
-        crossing behind(const wallContacts& contacts) const;
+        //- Particles behind a wall: negative distance in the contacts, or
+        //- behind a symmetry plane
+        crossing behind
+        (
+            const wallContacts& contacts,
+            const vectorField& x
+        ) const;
+
+        //- The symmetry planes (point, unit normal)
+        List<Pair<vector>> mirrors() const;
 };
 
 
