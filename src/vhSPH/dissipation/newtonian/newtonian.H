@@ -75,6 +75,12 @@ public:
             return nu_;
         }
 
+        //- The explicit viscous limit dt <= h^2/(8 nu)
+        virtual scalar maxDeltaT(const scalar hMin) const
+        {
+            return 0.125*hMin*hMin/nu_;
+        }
+
         virtual scalar addAcceleration
         (
             const sphInteractions& interactions,

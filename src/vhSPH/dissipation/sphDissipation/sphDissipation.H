@@ -98,6 +98,13 @@ public:
             vectorField& accel
         ) const = 0;
 
+        //- Largest stable time step for the smallest smoothing length
+        //- (explicit viscous limit); GREAT when there is none
+        virtual scalar maxDeltaT(const scalar hMin) const
+        {
+            return GREAT;
+        }
+
         //- One line describing the model, for the log
         virtual string description() const = 0;
 };

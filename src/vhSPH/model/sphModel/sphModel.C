@@ -384,6 +384,7 @@ void Foam::sphModel::step(const scalar dt)
 Foam::scalar Foam::sphModel::stableDeltaT(const scalar maxCo) const
 {
     scalar dt = GREAT;
+    scalar hMin = GREAT;
     const sphCloud& c = cloud_;
     forAll(c.position, i)
     {
@@ -392,8 +393,10 @@ Foam::scalar Foam::sphModel::stableDeltaT(const scalar maxCo) const
         {
             dt = min(dt, c.smoothingLength[i]/speed);
         }
+        hMin = min(hMin, c.smoothingLength[i]);
     }
-    return maxCo*dt;
+    // eq. (62), and the explicit viscous limit
+    return min(maxCo*dt, dissipation_->maxDeltaT(hMin));
 }
 
 

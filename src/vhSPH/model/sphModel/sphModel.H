@@ -244,7 +244,8 @@ public:
             //- Advance by dt (kick-drift-kick, see above)
             void step(const scalar dt);
 
-            //- Stable step (62): maxCo min_I h_I/(c_I + |v_I|)
+            //- Stable step (62): maxCo min_I h_I/(c_I + |v_I|), and the
+            //- dissipation's explicit limit
             scalar stableDeltaT(const scalar maxCo) const;
 
             //- Totals of mass, momentum, angular momentum (about the origin)
