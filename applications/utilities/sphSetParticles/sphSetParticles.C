@@ -20,6 +20,8 @@ Description
         dx          0.01;           // spacing
         origin      (0 0 0);        // lattice anchor: sites at origin + (k + 1/2) dx
         massFrom    latticeSum;     // latticeSum (exact interior density) | spacing
+        wallClearance 0.5;          // no site nearer than this x dx to a
+                                    // wall of constant/sphWalls (nor behind it)
         regions                     // a site belongs to the last region holding it
         {
             dam
@@ -52,6 +54,7 @@ Description
 #include "equationOfState.H"
 #include "uniformDimensionedFields.H"
 #include "OSspecific.H"
+#include "sphWalls.H"
 
 using namespace Foam;
 
@@ -224,7 +227,10 @@ int main(int argc, char *argv[])
     (
         IOobject("sphSetParticlesDict", runTime.system(), mesh, IOobject::MUST_READ, IOobject::NO_WRITE)
     );
-    sphDict::checkKeywords(setDict, {"lattice", "dx", "origin", "massFrom", "regions"});
+    sphDict::checkKeywords
+    (
+        setDict, {"lattice", "dx", "origin", "massFrom", "wallClearance", "regions"}
+    );
 
     const label dim = sphDict::getLabelInRange(properties, "nDimensions", 1, 3);
     if (dim != mesh.nSolutionD())
@@ -259,7 +265,17 @@ int main(int argc, char *argv[])
         sphDict::getChoiceOrDefault(setDict, "massFrom", "latticeSum", {"latticeSum", "spacing"})
      == "latticeSum";
 
+    const scalar clearance =
+        sphDict::getInRangeOrDefault(setDict, "wallClearance", 0.5, 0, 10);
+
     const particleLattice lattice(dim, latticeType, dx, origin);
+
+    // The walls, to keep sites off them
+    IOdictionary wallsDict
+    (
+        IOobject("sphWalls", runTime.constant(), mesh, IOobject::READ_IF_PRESENT, IOobject::NO_WRITE)
+    );
+    const sphWalls walls(wallsDict, dim, &mesh);
 
     // Regions
     const dictionary& regionsDict = sphDict::subDict(setDict, "regions");
@@ -297,6 +313,35 @@ int main(int argc, char *argv[])
     }
     const pointField sites(lattice.sites(all));
 
+    // Sites too near a wall or behind it
+    boolList nearWall(sites.size(), false);
+    label nRemoved = 0;
+    if (walls.size())
+    {
+        const scalarField reach(sites.size(), clearance*dx);
+        wallContacts contacts;
+        walls.build(sites, reach, contacts);
+        forAll(sites, s)
+        {
+            if (contacts.offsets[s + 1] > contacts.offsets[s])
+            {
+                nearWall[s] = true;
+            }
+        }
+        for (label w = 0; w < walls.size(); ++w)
+        {
+            if (walls[w].isMirror())
+            {
+                const Pair<vector> plane(walls[w].mirrorPlane());
+                forAll(sites, s)
+                {
+                    const scalar y = (sites[s] - plane.first()) & plane.second();
+                    if (y < clearance*dx) nearWall[s] = true;
+                }
+            }
+        }
+    }
+
     DynamicList<point> x;
     DynamicList<label> owner;
     forAll(sites, s)
@@ -306,7 +351,11 @@ int main(int argc, char *argv[])
         {
             if (regions[ri].contains(sites[s], dim)) which = ri;
         }
-        if (which >= 0)
+        if (which >= 0 && nearWall[s])
+        {
+            ++nRemoved;
+        }
+        else if (which >= 0)
         {
             x.append(sites[s]);
             owner.append(which);
@@ -355,6 +404,11 @@ int main(int argc, char *argv[])
         << ", dx " << dx << ", hRatio " << hRatio << ": h0 " << h
         << " (" << h/dx << " dx), kernel sum x site volume "
         << sum*lattice.siteVolume() << nl;
+    if (nRemoved)
+    {
+        Info<< "    " << nRemoved << " site(s) within " << clearance
+            << " dx of a wall (or behind it) left empty" << nl;
+    }
     for (const region& r : regions)
     {
         Info<< "    " << r.name << ": " << r.count << " particles, rho " << r.rho

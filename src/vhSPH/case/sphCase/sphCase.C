@@ -532,6 +532,7 @@ void Foam::sphCase::printTotals(const sphModel::totals& t) const
         << "    kinetic energy      " << t.kinetic << nl
         << "    internal energy     " << t.internal << nl
         << "    potential energy    " << t.potential << nl
+        << "    wall contact energy " << t.wallContact << nl
         << "    dissipated energy   " << t.dissipated << nl
         << "    energy + dissipated " << t.energy() + t.dissipated;
     if (mag(E0) > 0)

@@ -124,6 +124,11 @@ Foam::sphModel::sphModel
     (
         sphDict::getInRangeOrDefault(dict, "neighbourMargin", 0.02, 0, 1)
     ),
+    barrierFraction_
+    (
+        sphDict::getInRangeOrDefault(dict, "wallBarrier", 0.25, 0, 1)
+    ),
+    barrierK_(0),
     g_(g),
     bodyForce_(inPlane(g)),
     periodic_(readPeriodic(dict, bounds, dim_)),
@@ -142,7 +147,7 @@ Foam::sphModel::sphModel
             "cloudName", "nDimensions", "kernel", "wallCorrection",
             "smoothingLength", "hRatio", "density", "neighbourMargin",
             "equationOfState", "dissipation", "periodic", "checks",
-            "writeFields"
+            "wallBarrier"
         }
     );
 
@@ -161,6 +166,8 @@ Foam::sphModel::sphModel
         densityControls_.maxIterations =
             sphDict::getLabelInRangeOrDefault(dd, "maxIterations", 25, 1, 1000);
     }
+
+    barrierK_ = sqr(eos_->c(eos_->referenceDensity()));
 
     // Shallow water: gravity acts through the depth; what of g lies in the
     // plane of motion acts as a body force (a tilted bed)
@@ -248,6 +255,8 @@ void Foam::sphModel::computeAccelerations(const vectorField& U)
         *interactions_, cloud_, search_, U, cloud_.acceleration
     );
 
+    addBarrier(cloud_.acceleration);
+
     if (mag(bodyForce_) > 0)
     {
         vectorField& a = cloud_.acceleration;
@@ -276,6 +285,50 @@ void Foam::sphModel::collectStatistics()
     stats_.meanNeighbours = n ? sumNbrs/n : 0;
     stats_.meanIterations = n ? sumIter/n : 0;
     stats_.behindWall = walls_.behind(contacts_, cloud_.position);
+}
+
+
+inline Foam::scalar Foam::sphModel::barrierReach(const label i) const
+{
+    // h at the reference density (a constant of the particle)
+    const scalar h =
+        densityControls_.variableH
+      ? pow(cloud_.hConstant[i]/eos_->referenceDensity(), 1.0/dim_)
+      : cloud_.smoothingLength[i];
+    return barrierFraction_*h;
+}
+
+
+Foam::scalar Foam::sphModel::addBarrier(vectorField& accel) const
+{
+    if (barrierFraction_ <= 0 || contacts_.empty())
+    {
+        return 0;
+    }
+    scalar energy = 0;
+    const label n = cloud_.size();
+    for (label i = 0; i < n; ++i)
+    {
+        const label first = contacts_.offsets[i];
+        const label last = contacts_.offsets[i + 1];
+        if (first == last)
+        {
+            continue;
+        }
+        const scalar r0 = barrierReach(i);
+        for (label c = first; c < last; ++c)
+        {
+            // At or behind the wall: the barrier at 1% of its reach
+            const scalar y = max(contacts_.distance[c], 0.01*r0);
+            if (y < r0)
+            {
+                const scalar s = r0/y - 1;
+                energy += cloud_.mass[i]*barrierK_*s*s;
+                accel[i] += (2*barrierK_*s*r0/(y*y))*contacts_.normal[c];
+            }
+        }
+    }
+    return energy;
 }
 
 
@@ -395,8 +448,30 @@ Foam::scalar Foam::sphModel::stableDeltaT(const scalar maxCo) const
         }
         hMin = min(hMin, c.smoothingLength[i]);
     }
-    // eq. (62), and the explicit viscous limit
-    return min(maxCo*dt, dissipation_->maxDeltaT(hMin));
+    // The contact barrier: maxCo/omega, omega^2 = phi''(y) of the deepest
+    // contact
+    scalar dtBarrier = GREAT;
+    if (barrierFraction_ > 0 && !contacts_.empty())
+    {
+        for (label i = 0; i < c.size(); ++i)
+        {
+            for (label k = contacts_.offsets[i]; k < contacts_.offsets[i + 1]; ++k)
+            {
+                const scalar r0 = barrierReach(i);
+                const scalar y = max(contacts_.distance[k], 0.01*r0);
+                if (y < r0)
+                {
+                    const scalar s = r0/y - 1;
+                    const scalar omega2 =
+                        barrierK_*(2*r0*r0/(y*y*y*y) + 4*s*r0/(y*y*y));
+                    dtBarrier = min(dtBarrier, 1/std::sqrt(omega2));
+                }
+            }
+        }
+    }
+
+    // eq. (62), the barrier and the explicit viscous limit
+    return min(maxCo*min(dt, dtBarrier), dissipation_->maxDeltaT(hMin));
 }
 
 
@@ -415,6 +490,7 @@ Foam::sphModel::totals Foam::sphModel::computeTotals() const
         t.internal += m*c.internalEnergy[i];
         t.potential -= m*(bodyForce_ & c.position[i]);
     }
+    t.wallContact = barrierEnergy();
     t.dissipated = dissipated_;
     return t;
 }
@@ -427,7 +503,14 @@ Foam::scalar Foam::sphModel::internalEnergy() const
     {
         sum += cloud_.mass[i]*eos_->pi(cloud_.density[i]);
     }
-    return sum;
+    return sum + barrierEnergy();
+}
+
+
+Foam::scalar Foam::sphModel::barrierEnergy() const
+{
+    vectorField scratch(cloud_.size(), Zero);
+    return addBarrier(scratch);
 }
 
 

@@ -21,6 +21,18 @@ Description
         forces  a(n+1) = g - (T + T_vis)/m                  (41, 42, 48, 49)
         kick    v(n+1) = v(n+1/2) + dt/2 a(n+1)
 
+    The gamma walls hold the fluid by the contact force (42), which is weak:
+    to first order a uniform fluid at rest is pulled towards a gamma wall
+    (the neighbours of a particle that moves towards the wall lose density,
+    and nothing stands for the fluid behind the wall that a mirror image
+    would give).  A short-range contact barrier (not from the paper) keeps
+    particles off the wall: the potential, per unit mass,
+        phi(y) = K (r0/y - 1)^2   for y < r0,  0 beyond,
+    with r0 = wallBarrier h_ref and K = c(rho_ref)^2 (the equation of
+    state's reference), so that it acts only on a particle within a quarter
+    of h of the wall, grows without bound at the wall, and is part of the
+    energy (the forces stay its exact derivative).
+
     which is the leap-frog (59)-(61) with variable steps written as
     kick-drift-kick: the same positions and half-step velocities, with
     v(n) at the step for output, energies and restarts.  Viscous forces use
@@ -39,6 +51,7 @@ Description
             maxIterations   25;          // [25]
         }
         neighbourMargin  0.02;           // list radius 2h(1 + margin) [0.02]
+        wallBarrier      0.25;           // contact barrier reach / h [0.25]; 0: none
         equationOfState  { type shallowWater; rhoW 1000; }
         dissipation      { type none; }  // [none]
         periodic         { y 1; }        // direction: length or (min max)
@@ -85,11 +98,12 @@ public:
         scalar kinetic = 0;
         scalar internal = 0;
         scalar potential = 0;
+        scalar wallContact = 0;
         scalar dissipated = 0;
 
         scalar energy() const
         {
-            return kinetic + internal + potential;
+            return kinetic + internal + potential + wallContact;
         }
     };
 
@@ -132,6 +146,10 @@ private:
 
         //- Relative margin of the list radius over 2h
         scalar neighbourMargin_;
+
+        //- Contact barrier: reach over h (0: none) and energy scale K
+        scalar barrierFraction_;
+        scalar barrierK_;
 
         //- Gravity (constant/g) and its part in the directions of motion
         vector g_;
@@ -179,6 +197,12 @@ private:
 
         //- Neighbour statistics
         void collectStatistics();
+
+        //- Reach r0 of the contact barrier for particle i
+        inline scalar barrierReach(const label i) const;
+
+        //- Add the barrier's acceleration; return its energy
+        scalar addBarrier(vectorField& accel) const;
 
 
 public:
@@ -252,8 +276,12 @@ public:
             //- and energies at the step
             totals computeTotals() const;
 
-            //- Total internal energy sum m pi(rho) of the current state
+            //- Total internal energy sum m pi(rho) of the current state,
+            //- with the contact barrier's energy
             scalar internalEnergy() const;
+
+            //- Energy of the contact barrier in the current state
+            scalar barrierEnergy() const;
 
             //- Bytes per particle held by the cloud, lists and contacts
             scalar bytesPerParticle() const;
