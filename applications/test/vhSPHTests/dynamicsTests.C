@@ -288,7 +288,12 @@ TEST_CASE("viscous forces are the velocity gradient of the dissipative potential
 {
     for (const label dim : {2, 3})
     {
-        testModel tm(swProps(dim));
+        // with mirror ghosts at a plane, so that their viscous terms count
+        testModel tm
+        (
+            swProps(dim),
+            "side { type plane; point (0 0 0); normal (1 0 0); boundary mirror; }"
+        );
         fillLattice
         (
             tm.cloud(), dim,
@@ -301,11 +306,11 @@ TEST_CASE("viscous forces are the velocity gradient of the dissipative potential
         const scalar nu = 0.01;
 
         vectorField a(c.size(), Zero);
-        const scalar rate = tm().interactions().newtonianViscosity(c, tm().search(), nu, c.velocity, a);
+        const scalar rate = tm().interactions().newtonianViscosity(c, tm().search(), tm().ghosts(), nu, c.velocity, a);
         const vectorField Tvis(-c.mass*a);
 
         // 2 pi_dis = sum v . T_vis (quadratic), and >= 0
-        const scalar pi0 = tm().interactions().dissipativePotential(c, tm().search(), nu, c.velocity);
+        const scalar pi0 = tm().interactions().dissipativePotential(c, tm().search(), tm().ghosts(), nu, c.velocity);
         scalar vT = 0;
         forAll(c.velocity, i) vT += c.velocity[i] & Tvis[i];
         CHECK(rate >= 0);
@@ -322,9 +327,9 @@ TEST_CASE("viscous forces are the velocity gradient of the dissipative potential
                 const scalar dv = 1e-6;
                 vectorField U(c.velocity);
                 U[i][k] += dv;
-                const scalar piPlus = tm().interactions().dissipativePotential(c, tm().search(), nu, U);
+                const scalar piPlus = tm().interactions().dissipativePotential(c, tm().search(), tm().ghosts(), nu, U);
                 U[i][k] -= 2*dv;
-                const scalar piMinus = tm().interactions().dissipativePotential(c, tm().search(), nu, U);
+                const scalar piMinus = tm().interactions().dissipativePotential(c, tm().search(), tm().ghosts(), nu, U);
                 const scalar fd = (piPlus - piMinus)/(2*dv);
                 worst = max(worst, mag(fd - Tvis[i][k])/maxT);
             }
@@ -332,14 +337,25 @@ TEST_CASE("viscous forces are the velocity gradient of the dissipative potential
         WARN(dim << "-D: max |d pi_dis/dv - T_vis|/max|T_vis| = " << worst);
         CHECK(worst < 1e-6);
 
-        // Rigid motion (translation + rotation about z) dissipates nothing
-        vectorField rigid(c.size());
+        // Rigid motion (translation + rotation about z) of a free cloud
+        // dissipates nothing (the mirror wall above is at rest, so there
+        // it does)
+        testModel free(swProps(dim));
+        fillLattice
+        (
+            free.cloud(), dim,
+            dim == 2 ? labelVector(10, 10, 1) : labelVector(5, 5, 5),
+            0.05, 1000, 0.2
+        );
+        free().initialise();
+        const sphCloud& fc = free.cloud();
+        vectorField rigid(fc.size());
         forAll(rigid, i)
         {
-            const point& x = c.position[i];
+            const point& x = fc.position[i];
             rigid[i] = vector(0.3 - 0.7*x.y(), -0.1 + 0.7*x.x(), 0);
         }
-        const scalar piRigid = tm().interactions().dissipativePotential(c, tm().search(), nu, rigid);
+        const scalar piRigid = free().interactions().dissipativePotential(fc, free().search(), free().ghosts(), nu, rigid);
         INFO("rigid motion dissipative potential " << piRigid << " against " << pi0);
         CHECK(piRigid < 1e-20*pi0 + 1e-25);
     }

@@ -141,6 +141,22 @@ TEST_CASE("forces are the exact gradient of the internal energy", "[forces]")
                     forceEnergyMismatch(tm, labelList({0, 1, 9, 10, 33, 79}), 1e-4*dx);
                 WARN("2-D " << kernel << " " << hMode << " symmetry+periodic: max |FD - T|/max|T| = " << err);
             }
+            SECTION("2-D mirror circle and mirror plane, " + kernel + " " + hMode)
+            {
+                testModel tm
+                (
+                    props(2, kernel, hMode),
+                    "pond { type circle; centre (0.5 0.5 0); radius 0.75; fluid inside; boundary mirror; }"
+                    " side { type plane; point (0 0 0); normal (1 0 0); boundary mirror; }",
+                    vector(0, 0, -9.81)
+                );
+                fillLattice(tm.cloud(), 2, labelVector(10, 10, 1), dx, 1000, 0.1);
+                const scalar err =
+                    forceEnergyMismatch(tm, labelList({0, 5, 44, 90, 99}), 1e-4*dx);
+                INFO("ghosts " << tm().ghosts().size());
+                CHECK(tm().ghosts().size() > 10);
+                WARN("2-D " << kernel << " " << hMode << " mirror circle + plane: max |FD - T|/max|T| = " << err);
+            }
             SECTION("2-D circle wall, " + kernel + " " + hMode)
             {
                 testModel tm

@@ -16,7 +16,8 @@ Description
 
     system/sphSetParticlesDict:
     \verbatim
-        lattice     square;         // square | hexagonal (2-D)
+        lattice     square;         // square | hexagonal (2-D) | polar (2-D rings
+                                    // about origin, for circular domains)
         dx          0.01;           // spacing
         origin      (0 0 0);        // lattice anchor: sites at origin + (k + 1/2) dx
         massFrom    latticeSum;     // latticeSum (exact interior density) | spacing
@@ -255,10 +256,17 @@ int main(int argc, char *argv[])
     autoPtr<equationOfState> eos(equationOfState::New(properties, g));
     const scalar rhoW = eos->isShallowWater() ? eos->referenceDensity() : 0;
 
+    const word latticeName
+    (
+        sphDict::getChoiceOrDefault
+        (
+            setDict, "lattice", "square", {"square", "hexagonal", "polar"}
+        )
+    );
     const particleLattice::type latticeType =
-        sphDict::getChoiceOrDefault(setDict, "lattice", "square", {"square", "hexagonal"}) == "square"
-      ? particleLattice::type::square
-      : particleLattice::type::hexagonal;
+        latticeName == "square" ? particleLattice::type::square
+      : latticeName == "hexagonal" ? particleLattice::type::hexagonal
+      : particleLattice::type::polar;
     const scalar dx = sphDict::getPositive(setDict, "dx");
     const point origin = setDict.getOrDefault<point>("origin", Zero);
     const bool calibrate =
@@ -371,15 +379,28 @@ int main(int argc, char *argv[])
     }
 
     // Masses
-    const scalar h = lattice.smoothingLength(*kernel, hRatio);
-    const scalar sum = lattice.kernelSum(*kernel, h);
+    // The lattice sum (of the square lattice of the same spacing for polar)
+    const particleLattice sumLattice
+    (
+        dim,
+        latticeType == particleLattice::type::polar
+      ? particleLattice::type::square : latticeType,
+        dx, origin
+    );
+    const scalar h = sumLattice.smoothingLength(*kernel, hRatio);
+    const scalar sum = sumLattice.kernelSum(*kernel, h);
     sphCloud cloud;
     cloud.setSize(n);
     cloud.position = pointField(std::move(x));
     forAll(cloud.position, i)
     {
         const region& r = regions[owner[i]];
-        cloud.mass[i] = calibrate ? r.rho/sum : r.rho*lattice.siteVolume();
+        // polar: the ring cell's area, scaled as the square lattice's sum
+        cloud.mass[i] =
+            latticeType == particleLattice::type::polar
+          ? r.rho*lattice.siteVolume(cloud.position[i])
+           *(calibrate ? 1/(sum*sqr(dx)) : 1)
+          : calibrate ? r.rho/sum : r.rho*lattice.siteVolume();
         cloud.density[i] = r.rho;
         cloud.velocity[i] = r.U;
         cloud.id[i] = i;
@@ -400,10 +421,10 @@ int main(int argc, char *argv[])
         }
     }
 
-    Info<< "Lattice " << (latticeType == particleLattice::type::square ? "square" : "hexagonal")
+    Info<< "Lattice " << latticeName
         << ", dx " << dx << ", hRatio " << hRatio << ": h0 " << h
         << " (" << h/dx << " dx), kernel sum x site volume "
-        << sum*lattice.siteVolume() << nl;
+        << sum*sumLattice.siteVolume() << nl;
     if (nRemoved)
     {
         Info<< "    " << nRemoved << " site(s) within " << clearance

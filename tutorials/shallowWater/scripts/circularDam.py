@@ -70,7 +70,7 @@ def plot_profiles(clouds, times, r_ref, d_refs, path, title, r_max, labels=None)
     plt.close(fig)
 
 
-def plot_top(clouds, times, path, title, field="depth", extent=None, vmax=None, rows_labels=None):
+def plot_top(clouds, times, path, title, field="depth", extent=None, vmax=None, rows_labels=None, vmin=0):
     """Top views: particles coloured by a field (rows: runs, columns: times)."""
     import matplotlib
     matplotlib.use("Agg")
@@ -83,7 +83,7 @@ def plot_top(clouds, times, path, title, field="depth", extent=None, vmax=None, 
             ax = axes[i, j]
             x = c["positions"]
             sc = ax.scatter(x[:, 0], x[:, 1], c=c[field], s=0.3, cmap="viridis",
-                            vmin=0, vmax=vmax)
+                            vmin=vmin, vmax=vmax)
             ax.set_aspect("equal")
             if extent:
                 ax.set_xlim(-extent, extent)

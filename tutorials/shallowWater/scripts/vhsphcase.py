@@ -21,9 +21,24 @@ def _body(text):
 
 
 def read_field(path):
-    """A scalarField/vectorField/labelField (ASCII) as a numpy array."""
-    with open(path) as f:
-        text = _body(f.read())
+    """A scalarField/vectorField/labelField (ASCII or binary, 32-bit labels)
+    as a numpy array."""
+    with open(path, "rb") as f:
+        raw = f.read()
+    head_end = raw.find(b"}", raw.find(b"FoamFile"))
+    header = raw[:head_end].decode("latin-1")
+    binary = re.search(r"format\s+binary", header) is not None
+    cls = re.search(r"class\s+(\w+)", header).group(1)
+    if binary:
+        m = re.compile(rb"(\d+)\s*\(").search(raw, head_end)
+        n = int(m.group(1))
+        start = m.end()
+        if cls == "labelField":
+            return np.frombuffer(raw, dtype="<i4", count=n, offset=start).astype(float)
+        width = 3 if cls == "vectorField" else 1
+        a = np.frombuffer(raw, dtype="<f8", count=n*width, offset=start)
+        return a.reshape(n, 3) if width == 3 else a
+    text = _body(raw.decode("latin-1"))
     m = re.search(r"(\d+)\s*\(", text)
     if not m:
         # uniform compact form N{value}

@@ -6,6 +6,7 @@
 
 #include "particleLattice.H"
 #include "DynamicList.H"
+#include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -22,10 +23,10 @@ Foam::particleLattice::particleLattice
     dx_(dx),
     origin_(origin)
 {
-    if (type_ == type::hexagonal && dim_ != 2)
+    if (type_ != type::square && dim_ != 2)
     {
         FatalErrorInFunction
-            << "A hexagonal lattice is 2-D; this case has " << dim_
+            << "Hexagonal and polar lattices are 2-D; this case has " << dim_
             << " dimension(s)" << exit(FatalError);
     }
 }
@@ -43,9 +44,54 @@ Foam::scalar Foam::particleLattice::siteVolume() const
 }
 
 
+Foam::scalar Foam::particleLattice::siteVolume(const point& p) const
+{
+    if (type_ != type::polar)
+    {
+        return siteVolume();
+    }
+    const scalar r = std::hypot(p.x() - origin_.x(), p.y() - origin_.y());
+    const label k = label(r/dx_);
+    const scalar rk = (k + 0.5)*dx_;
+    const label nk = max(label(1), label(std::round(constant::mathematical::twoPi*rk/dx_)));
+    return constant::mathematical::twoPi*rk*dx_/nk;
+}
+
+
 Foam::pointField Foam::particleLattice::sites(const boundBox& box) const
 {
     DynamicList<point> result;
+
+    if (type_ == type::polar)
+    {
+        // Rings about the origin out to the box's farthest corner
+        scalar rMax = 0;
+        for (label c = 0; c < 4; ++c)
+        {
+            const scalar x = (c & 1) ? box.max().x() : box.min().x();
+            const scalar y = (c & 2) ? box.max().y() : box.min().y();
+            rMax = max(rMax, std::hypot(x - origin_.x(), y - origin_.y()));
+        }
+        const scalar z = 0.5*(box.min().z() + box.max().z());
+        for (label k = 0; (k + 0.5)*dx_ < rMax; ++k)
+        {
+            const scalar rk = (k + 0.5)*dx_;
+            const label nk =
+                max(label(1), label(std::round(constant::mathematical::twoPi*rk/dx_)));
+            // stagger the rings
+            const scalar phase = 0.5*(k % 2);
+            for (label j = 0; j < nk; ++j)
+            {
+                const scalar a = constant::mathematical::twoPi*(j + phase)/nk;
+                const point p(origin_.x() + rk*std::cos(a), origin_.y() + rk*std::sin(a), z);
+                if (box.contains(p))
+                {
+                    result.append(p);
+                }
+            }
+        }
+        return pointField(std::move(result));
+    }
 
     // Row spacing and the offset of odd rows
     const scalar dy = type_ == type::hexagonal ? 0.5*std::sqrt(3.0)*dx_ : dx_;

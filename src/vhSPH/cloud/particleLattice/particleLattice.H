@@ -7,9 +7,12 @@ Class
     Foam::particleLattice
 
 Description
-    A regular lattice of particle sites of spacing dx (square/cubic, or
-    hexagonal in 2-D) anchored at an origin, and the particle mass that
-    makes the SPH density of the lattice exactly a prescribed value.
+    A regular lattice of particle sites of spacing dx (square/cubic,
+    hexagonal in 2-D, or polar in 2-D: rings of radius (k + 1/2) dx about
+    the origin, each with round(2 pi r/dx) sites, for circular domains
+    whose walls it follows), anchored at an origin, and the particle mass
+    that makes the SPH density of the lattice exactly a prescribed value
+    (for the polar lattice, the square lattice's sum is used).
 
     With h = hRatio (m/rho)^(1/d) (eq. 8 with rho h^d = hRatio^d m), the
     density of an infinite lattice is rho = m L(h), L(h) = sum_J W(r_J, h),
@@ -44,7 +47,7 @@ class particleLattice
 {
 public:
 
-    enum class type { square, hexagonal };
+    enum class type { square, hexagonal, polar };
 
 
 private:
@@ -72,8 +75,11 @@ public:
 
     // Member Functions
 
-        //- Volume (area, length) per site
+        //- Volume (area, length) per site (on average for polar)
         scalar siteVolume() const;
+
+        //- Volume of a site at p (the ring cell for polar)
+        scalar siteVolume(const point& p) const;
 
         //- Sites inside a box (including the box's lower faces)
         pointField sites(const boundBox& box) const;

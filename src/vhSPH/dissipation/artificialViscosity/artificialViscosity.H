@@ -77,13 +77,14 @@ public:
             const sphInteractions& interactions,
             const sphCloud& cloud,
             const neighbourSearch& neighbours,
+            const sphGhosts& ghosts,
             const vectorField& U,
             vectorField& accel
         ) const
         {
             return interactions.artificialViscosity
             (
-                cloud, neighbours, alpha_, beta_, U, accel
+                cloud, neighbours, ghosts, alpha_, beta_, U, accel
             );
         }
 

@@ -86,13 +86,14 @@ public:
             const sphInteractions& interactions,
             const sphCloud& cloud,
             const neighbourSearch& neighbours,
+            const sphGhosts& ghosts,
             const vectorField& U,
             vectorField& accel
         ) const
         {
             return interactions.newtonianViscosity
             (
-                cloud, neighbours, nu_, U, accel
+                cloud, neighbours, ghosts, nu_, U, accel
             );
         }
 

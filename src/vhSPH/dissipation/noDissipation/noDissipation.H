@@ -67,6 +67,7 @@ public:
             const sphInteractions&,
             const sphCloud&,
             const neighbourSearch&,
+            const sphGhosts&,
             const vectorField&,
             vectorField&
         ) const

@@ -94,6 +94,7 @@ public:
             const sphInteractions& interactions,
             const sphCloud& cloud,
             const neighbourSearch& neighbours,
+            const sphGhosts& ghosts,
             const vectorField& U,
             vectorField& accel
         ) const = 0;

@@ -19,6 +19,8 @@ Description
       - artificialViscosity Monaghan (1992) pair viscosity (not from the
                          paper), for bores and shocks
 
+    The lists run over the particles and their mirror ghosts (sphGhosts).
+
     Created by the kernel (sphKernel::newInteractions); the implementation
     sphInteractionsImpl<Shape> is a template on the kernel shape and
     dimension, so that the kernel is inlined in every loop.
@@ -36,6 +38,7 @@ SourceFiles
 #include "neighbourSearch.H"
 #include "wallContacts.H"
 #include "wallCorrection.H"
+#include "sphGhosts.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -115,6 +118,7 @@ public:
         (
             sphCloud& cloud,
             const neighbourSearch& neighbours,
+            const sphGhosts& ghosts,
             const wallContacts& contacts,
             const wallCorrection& correction,
             const densityControls& controls,
@@ -128,6 +132,7 @@ public:
         (
             const sphCloud& cloud,
             const neighbourSearch& neighbours,
+            const sphGhosts& ghosts,
             const wallContacts& contacts,
             const wallCorrection& correction,
             vectorField& accel,
@@ -141,6 +146,7 @@ public:
         (
             const sphCloud& cloud,
             const neighbourSearch& neighbours,
+            const sphGhosts& ghosts,
             const scalar nu,
             const vectorField& U,
             vectorField& accel
@@ -152,6 +158,7 @@ public:
         (
             const sphCloud& cloud,
             const neighbourSearch& neighbours,
+            const sphGhosts& ghosts,
             const scalar alpha,
             const scalar beta,
             const vectorField& U,
@@ -164,6 +171,7 @@ public:
         (
             const sphCloud& cloud,
             const neighbourSearch& neighbours,
+            const sphGhosts& ghosts,
             const scalar nu,
             const vectorField& U
         ) const = 0;

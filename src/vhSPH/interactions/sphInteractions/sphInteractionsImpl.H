@@ -53,37 +53,92 @@ class sphInteractionsImpl
 
     // Private Member Functions
 
-        //- Decode a list entry: the neighbour's index, and the separation
-        //- T(x_J) - x_I through its image T, in the first Dim directions
+        //- Decode a list entry: the particle whose data it carries (the
+        //- parent, for a ghost), the ghost index (-1 for a particle), and
+        //- the separation T(x_J) - x_I through its image T, in the first Dim
+        //- directions
         static inline label neighbour
         (
             const label entry,
             const point& xi,
             const vectorField& x,
+            const sphGhosts& ghosts,
             const List<imageTransform>& images,
-            vector& d
+            vector& d,
+            label& ghostIndex
         )
         {
             const label j = neighbourSearch::index(entry);
             const label k = neighbourSearch::image(entry);
-            const point xj = k == 0 ? x[j] : images[k].apply(x[j]);
+            label p;
+            point xj;
+            if (j < ghosts.nReal)
+            {
+                p = j;
+                ghostIndex = -1;
+                xj = x[j];
+            }
+            else
+            {
+                ghostIndex = j - ghosts.nReal;
+                p = ghosts.parent[ghostIndex];
+                xj = ghosts.position[ghostIndex];
+            }
+            if (k)
+            {
+                xj = images[k].apply(xj);
+            }
             d.x() = xj.x() - xi.x();
             d.y() = Dim > 1 ? xj.y() - xi.y() : 0;
             d.z() = Dim > 2 ? xj.z() - xi.z() : 0;
-            return j;
+            return p;
         }
 
-        //- The velocity of a neighbour seen through its image
+        //- The velocity of a neighbour (ghost: dG/dx v_P), through its image
         static inline vector neighbourVelocity
         (
             const label entry,
-            const label j,
+            const label p,
+            const label ghostIndex,
             const vectorField& U,
+            const sphGhosts& ghosts,
             const List<imageTransform>& images
         )
         {
+            vector v = ghostIndex < 0 ? U[p] : (ghosts.jacobian[ghostIndex] & U[p]);
             const label k = neighbourSearch::image(entry);
-            return k == 0 ? U[j] : images[k].applyVector(U[j]);
+            return k == 0 ? v : images[k].applyVector(v);
+        }
+
+        //- Position of row i (a particle or a ghost)
+        static inline const point& rowPosition
+        (
+            const label i,
+            const vectorField& x,
+            const sphGhosts& ghosts
+        )
+        {
+            return i < ghosts.nReal ? x[i] : ghosts.position[i - ghosts.nReal];
+        }
+
+        //- Add to each particle what its ghosts feel, (dG/dx)^T f_g
+        static void transferGhostForces
+        (
+            const sphGhosts& ghosts,
+            const vectorField& ghostForce,
+            vectorField& accel,
+            const scalar sign
+        )
+        {
+            const label n = ghosts.nReal;
+            #pragma omp parallel for schedule(static)
+            for (label i = 0; i < n; ++i)
+            {
+                for (label g = ghosts.offsets[i]; g < ghosts.offsets[i + 1]; ++g)
+                {
+                    accel[i] += sign*(ghosts.jacobian[g].T() & ghostForce[g]);
+                }
+            }
         }
 
         static inline scalar magSqr(const vector& d)
@@ -114,6 +169,7 @@ class sphInteractionsImpl
         (
             const sphCloud& cloud,
             const neighbourSearch& neighbours,
+            const sphGhosts& ghosts,
             const scalar nu,
             const vectorField& U,
             std::vector<Matrix>& B,
@@ -144,6 +200,7 @@ public:
         (
             sphCloud& cloud,
             const neighbourSearch& neighbours,
+            const sphGhosts& ghosts,
             const wallContacts& contacts,
             const wallCorrection& correction,
             const densityControls& controls,
@@ -154,6 +211,7 @@ public:
         (
             const sphCloud& cloud,
             const neighbourSearch& neighbours,
+            const sphGhosts& ghosts,
             const wallContacts& contacts,
             const wallCorrection& correction,
             vectorField& accel,
@@ -164,6 +222,7 @@ public:
         (
             const sphCloud& cloud,
             const neighbourSearch& neighbours,
+            const sphGhosts& ghosts,
             const scalar nu,
             const vectorField& U,
             vectorField& accel
@@ -173,6 +232,7 @@ public:
         (
             const sphCloud& cloud,
             const neighbourSearch& neighbours,
+            const sphGhosts& ghosts,
             const scalar alpha,
             const scalar beta,
             const vectorField& U,
@@ -183,6 +243,7 @@ public:
         (
             const sphCloud& cloud,
             const neighbourSearch& neighbours,
+            const sphGhosts& ghosts,
             const scalar nu,
             const vectorField& U
         ) const;
@@ -196,6 +257,7 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
 (
     sphCloud& cloud,
     const neighbourSearch& neighbours,
+    const sphGhosts& ghosts,
     const wallContacts& contacts,
     const wallCorrection& correction,
     const densityControls& controls,
@@ -223,6 +285,10 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
     (
         [&](const label i, const label* nbrs, const label nNbrs)
         {
+            if (i >= n)
+            {
+                return;     // a ghost: it takes its parent's density
+            }
             const point xi = x[i];
             scalar rhoi = rho[i];
             scalar hi = variableH ? smoothingLength(C[i], rhoi) : h[i];
@@ -242,15 +308,16 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
                 for (label k = 0; k < nNbrs; ++k)
                 {
                     vector d;
-                    const label j = neighbour(nbrs[k], xi, x, images, d);
+                    label g;
+                    const label p = neighbour(nbrs[k], xi, x, ghosts, images, d, g);
                     const scalar r2 = magSqr(d);
                     if (r2 < support2)
                     {
                         const scalar r = std::sqrt(r2);
                         scalar f, df;
                         Shape::fdf(r*invH, f, df);
-                        sumF += m[j]*f;
-                        sumRdF += m[j]*r*df;
+                        sumF += m[p]*f;
+                        sumRdF += m[p]*r*df;
                         ++count;
                     }
                 }
@@ -343,6 +410,7 @@ void Foam::sphInteractionsImpl<Shape>::internalForces
 (
     const sphCloud& cloud,
     const neighbourSearch& neighbours,
+    const sphGhosts& ghosts,
     const wallContacts& contacts,
     const wallCorrection& correction,
     vectorField& accel,
@@ -370,10 +438,38 @@ void Foam::sphInteractionsImpl<Shape>::internalForces
         invH[i] = 1/h[i];
     }
 
+    // What each ghost feels from the densities of the particles near it
+    vectorField ghostForce(ghosts.size(), Zero);
+
     neighbours.forAllParticles
     (
         [&](const label i, const label* nbrs, const label nNbrs)
         {
+            if (i >= n)
+            {
+                // Ghost g: -(1/m) d pi/d x_g = sum_J m_J Q_J w_Jg d
+                const label gi = i - n;
+                const point& xg = ghosts.position[gi];
+                vector f(Zero);
+                for (label k = 0; k < nNbrs; ++k)
+                {
+                    vector d;
+                    label g;
+                    const label j = neighbour(nbrs[k], xg, x, ghosts, images, d, g);
+                    if (g >= 0)
+                    {
+                        continue;   // ghost-ghost: no energy
+                    }
+                    const scalar r2 = magSqr(d);
+                    if (r2 < 4*h[j]*h[j])
+                    {
+                        f += (m[j]*Q[j]*K::dWdrOverR(std::sqrt(r2), invH[j]))*d;
+                    }
+                }
+                ghostForce[gi] = f;
+                return;
+            }
+
             const point xi = x[i];
             const vector vi = v[i];
             const scalar invHi = invH[i];
@@ -386,23 +482,28 @@ void Foam::sphInteractionsImpl<Shape>::internalForces
             for (label k = 0; k < nNbrs; ++k)
             {
                 vector d;
-                const label j = neighbour(nbrs[k], xi, x, images, d);
+                label g;
+                const label j = neighbour(nbrs[k], xi, x, ghosts, images, d, g);
                 const scalar r2 = magSqr(d);
                 const scalar support2j = 4*h[j]*h[j];
-                if (r2 >= support2i && r2 >= support2j)
+                if (r2 >= support2i && (g >= 0 || r2 >= support2j))
                 {
                     continue;
                 }
                 const scalar r = std::sqrt(r2);
                 const scalar wij = r2 < support2i ? K::dWdrOverR(r, invHi) : 0;
-                const scalar wji = r2 < support2j ? K::dWdrOverR(r, invH[j]) : 0;
 
-                // eq. (41): -T_I/m_I = sum_J m_J (Q_J w_JI + Q_I w_IJ) d
+                // eq. (41): -T_I/m_I = sum_J m_J (Q_J w_JI + Q_I w_IJ) d;
+                // a ghost's density is its parent's, so only Q_I w_Ig here
+                // and the rest comes through the ghosts of I
+                const scalar wji =
+                    (g < 0 && r2 < support2j) ? K::dWdrOverR(r, invH[j]) : 0;
                 a += (m[j]*(Q[j]*wji + Qi*wij))*d;
 
                 // eq. (25): sum_J m_J grad W_I(x_J) . (v_J - v_I)
                 divergence +=
-                    m[j]*wij*(d & (neighbourVelocity(nbrs[k], j, v, images) - vi));
+                    m[j]*wij
+                   *(d & (neighbourVelocity(nbrs[k], j, g, v, ghosts, images) - vi));
             }
 
             // Wall contact force (42): +Q_I rho_I grad Gamma, along n
@@ -413,6 +514,8 @@ void Foam::sphInteractionsImpl<Shape>::internalForces
             rhoDot[i] = cloud.beta[i]*(divergence - rho[i]*(gradGamma & vi));
         }
     );
+
+    transferGhostForces(ghosts, ghostForce, accel, 1);
 }
 
 
@@ -421,6 +524,7 @@ void Foam::sphInteractionsImpl<Shape>::viscousStress
 (
     const sphCloud& cloud,
     const neighbourSearch& neighbours,
+    const sphGhosts& ghosts,
     const scalar nu,
     const vectorField& U,
     std::vector<Matrix>& B,
@@ -443,6 +547,10 @@ void Foam::sphInteractionsImpl<Shape>::viscousStress
     (
         [&](const label i, const label* nbrs, const label nNbrs)
         {
+            if (i >= n)
+            {
+                return;
+            }
             const point xi = x[i];
             const Vector vi = toEigen(U[i]);
             const scalar invHi = 1/h[i];
@@ -455,7 +563,8 @@ void Foam::sphInteractionsImpl<Shape>::viscousStress
             for (label k = 0; k < nNbrs; ++k)
             {
                 vector d;
-                const label j = neighbour(nbrs[k], xi, x, images, d);
+                label g;
+                const label j = neighbour(nbrs[k], xi, x, ghosts, images, d, g);
                 const scalar r2 = magSqr(d);
                 if (r2 >= support2)
                 {
@@ -464,9 +573,10 @@ void Foam::sphInteractionsImpl<Shape>::viscousStress
                 const scalar Vw =
                     (m[j]/rho[j])*K::dWdrOverR(std::sqrt(r2), invHi);
                 const Vector de = toEigen(d);
+                const Vector vj =
+                    toEigen(neighbourVelocity(nbrs[k], j, g, U, ghosts, images));
                 M.noalias() -= Vw*(de*de.transpose());
-                L.noalias() -=
-                    Vw*((toEigen(neighbourVelocity(nbrs[k], j, U, images)) - vi)*de.transpose());
+                L.noalias() -= Vw*((vj - vi)*de.transpose());
             }
 
             // Linear consistency: B = M^-1 where M is well conditioned
@@ -499,6 +609,7 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::newtonianViscosity
 (
     const sphCloud& cloud,
     const neighbourSearch& neighbours,
+    const sphGhosts& ghosts,
     const scalar nu,
     const vectorField& U,
     vectorField& accel
@@ -513,53 +624,80 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::newtonianViscosity
 
     std::vector<Matrix> B, S;
     scalarField potential;
-    viscousStress(cloud, neighbours, nu, U, B, S, potential);
+    viscousStress(cloud, neighbours, ghosts, nu, U, B, S, potential);
+
+    // S_J B_J of a neighbour, through a mirror image if there is one
+    auto SB = [&](const label entry, const label j) -> Matrix
+    {
+        const imageTransform& Tk = images[neighbourSearch::image(entry)];
+        if (Tk.identityA)
+        {
+            return S[j]*B[j];
+        }
+        Matrix A;
+        for (int a = 0; a < Dim; ++a)
+            for (int b = 0; b < Dim; ++b)
+                A(a, b) = Tk.A(a, b);
+        return A*S[j]*A.transpose()*(A*B[j]*A.transpose());
+    };
+
+    // T_vis_I = sum_K S_K g_KI - S_I sum_J g_IJ, with
+    // g_IJ = -V_J w_IJ B_I d and g_JI = V_I w_JI B_J d
+    vectorField Tvis(n, Zero);
+    vectorField ghostT(ghosts.size(), Zero);
 
     neighbours.forAllParticles
     (
         [&](const label i, const label* nbrs, const label nNbrs)
         {
+            if (i >= n)
+            {
+                // Ghost g: sum_K S_K g_Kg over the particles near it
+                const label gi = i - n;
+                const point& xg = ghosts.position[gi];
+                const scalar Vg = m[ghosts.parent[gi]]/rho[ghosts.parent[gi]];
+                Vector T = Vector::Zero();
+                for (label k = 0; k < nNbrs; ++k)
+                {
+                    vector d;
+                    label g;
+                    const label j = neighbour(nbrs[k], xg, x, ghosts, images, d, g);
+                    const scalar r2 = magSqr(d);
+                    if (g >= 0 || r2 >= 4*h[j]*h[j])
+                    {
+                        continue;
+                    }
+                    const scalar wjg = K::dWdrOverR(std::sqrt(r2), 1/h[j]);
+                    T.noalias() += (Vg*wjg)*(SB(nbrs[k], j)*toEigen(d));
+                }
+                for (int c = 0; c < Dim; ++c) ghostT[gi][c] = T(c);
+                return;
+            }
+
             const point xi = x[i];
             const scalar invHi = 1/h[i];
             const scalar support2i = 4*h[i]*h[i];
             const scalar Vi = m[i]/rho[i];
             const Matrix SBi = S[i]*B[i];
 
-            // T_vis_I = sum_J S_J g_JI - S_I g_IJ, with
-            // g_IJ = -V_J w_IJ B_I d and g_JI = V_I w_JI B_J d
             Vector T = Vector::Zero();
             for (label k = 0; k < nNbrs; ++k)
             {
                 vector d;
-                const label j = neighbour(nbrs[k], xi, x, images, d);
+                label g;
+                const label j = neighbour(nbrs[k], xi, x, ghosts, images, d, g);
                 const scalar r2 = magSqr(d);
                 const scalar support2j = 4*h[j]*h[j];
-                if (r2 >= support2i && r2 >= support2j)
+                if (r2 >= support2i && (g >= 0 || r2 >= support2j))
                 {
                     continue;
                 }
                 const scalar r = std::sqrt(r2);
                 const Vector de = toEigen(d);
-                if (r2 < support2j)
+                if (g < 0 && r2 < support2j)
                 {
                     const scalar wji = K::dWdrOverR(r, 1/h[j]);
-                    const imageTransform& Tk =
-                        images[neighbourSearch::image(nbrs[k])];
-                    if (Tk.identityA)
-                    {
-                        T.noalias() += (Vi*wji)*(S[j]*(B[j]*de));
-                    }
-                    else
-                    {
-                        // A mirror image: its stress and gradient matrix are
-                        // the reflections A S A^T, A B A^T
-                        Matrix A;
-                        for (int a = 0; a < Dim; ++a)
-                            for (int b = 0; b < Dim; ++b)
-                                A(a, b) = Tk.A(a, b);
-                        T.noalias() +=
-                            (Vi*wji)*(A*S[j]*A.transpose()*(A*B[j]*A.transpose()*de));
-                    }
+                    T.noalias() += (Vi*wji)*(SB(nbrs[k], j)*de);
                 }
                 if (r2 < support2i)
                 {
@@ -567,13 +705,17 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::newtonianViscosity
                     T.noalias() += ((m[j]/rho[j])*wij)*(SBi*de);
                 }
             }
-
-            for (int k = 0; k < Dim; ++k)
-            {
-                accel[i][k] -= T(k)/m[i];
-            }
+            for (int c = 0; c < Dim; ++c) Tvis[i][c] = T(c);
         }
     );
+
+    transferGhostForces(ghosts, ghostT, Tvis, 1);
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        accel[i] -= Tvis[i]/m[i];
+    }
 
     // 2 pi_dis = sum v . T_vis  (Euler: pi_dis is quadratic in v)
     scalar sum = 0;
@@ -590,13 +732,14 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::dissipativePotential
 (
     const sphCloud& cloud,
     const neighbourSearch& neighbours,
+    const sphGhosts& ghosts,
     const scalar nu,
     const vectorField& U
 ) const
 {
     std::vector<Matrix> B, S;
     scalarField potential;
-    viscousStress(cloud, neighbours, nu, U, B, S, potential);
+    viscousStress(cloud, neighbours, ghosts, nu, U, B, S, potential);
 
     scalar sum = 0;
     forAll(potential, i)
@@ -612,6 +755,7 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::artificialViscosity
 (
     const sphCloud& cloud,
     const neighbourSearch& neighbours,
+    const sphGhosts& ghosts,
     const scalar alpha,
     const scalar beta,
     const vectorField& U,
@@ -632,6 +776,10 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::artificialViscosity
     (
         [&](const label i, const label* nbrs, const label nNbrs)
         {
+            if (i >= n)
+            {
+                return;
+            }
             const point xi = x[i];
             const vector vi = U[i];
             const scalar hi = h[i];
@@ -641,7 +789,8 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::artificialViscosity
             for (label k = 0; k < nNbrs; ++k)
             {
                 vector d;
-                const label j = neighbour(nbrs[k], xi, x, images, d);
+                label g;
+                const label j = neighbour(nbrs[k], xi, x, ghosts, images, d, g);
                 const scalar r2 = magSqr(d);
                 const scalar support2j = 4*h[j]*h[j];
                 if (r2 >= support2i && r2 >= support2j)
@@ -651,7 +800,7 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::artificialViscosity
 
                 // v_IJ . x_IJ = (v_I - v_J) . (x_I - x_J) = -(v_I - v_J) . d
                 const scalar vx =
-                    -((vi - neighbourVelocity(nbrs[k], j, U, images)) & d);
+                    -((vi - neighbourVelocity(nbrs[k], j, g, U, ghosts, images)) & d);
                 if (vx >= 0)
                 {
                     continue;

@@ -134,6 +134,7 @@ Foam::sphModel::sphModel
     periodic_(readPeriodic(dict, bounds, dim_)),
     cloud_(),
     search_(dim_, periodic_, walls_.mirrors()),
+    ghosts_(),
     contacts_(),
     searchRadius_(),
     dissipated_(0),
@@ -210,8 +211,38 @@ void Foam::sphModel::buildLists()
         }
     }
 
-    search_.build(cloud_.position, searchRadius_, cloud_.id);
     walls_.build(cloud_.position, searchRadius_, contacts_);
+
+    // Mirror ghosts: the search runs over the particles and their ghosts
+    DynamicList<label> ghostIds;
+    walls_.buildGhosts
+    (
+        cloud_.position, searchRadius_, cloud_.id, ghosts_, ghostIds
+    );
+    if (ghosts_.empty())
+    {
+        search_.build(cloud_.position, searchRadius_, cloud_.id);
+    }
+    else
+    {
+        const label ng = ghosts_.size();
+        vectorField points(n + ng);
+        scalarField radius(n + ng);
+        labelList ids(n + ng);
+        for (label i = 0; i < n; ++i)
+        {
+            points[i] = cloud_.position[i];
+            radius[i] = searchRadius_[i];
+            ids[i] = cloud_.id[i];
+        }
+        for (label g = 0; g < ng; ++g)
+        {
+            points[n + g] = ghosts_.position[g];
+            radius[n + g] = searchRadius_[ghosts_.parent[g]];
+            ids[n + g] = ghostIds[g];
+        }
+        search_.build(points, radius, ids);
+    }
 }
 
 
@@ -222,7 +253,7 @@ void Foam::sphModel::solveDensity()
     {
         stats_.density = interactions_->solveDensity
         (
-            cloud_, search_, contacts_, *wallCorrection_,
+            cloud_, search_, ghosts_, contacts_, *wallCorrection_,
             densityControls_, searchRadius_
         );
         if (stats_.density.nOutOfReach == 0 || attempt >= 3)
@@ -246,13 +277,13 @@ void Foam::sphModel::computeAccelerations(const vectorField& U)
 {
     interactions_->internalForces
     (
-        cloud_, search_, contacts_, *wallCorrection_,
+        cloud_, search_, ghosts_, contacts_, *wallCorrection_,
         cloud_.acceleration, cloud_.densityRate
     );
 
     dissipationRate_ = dissipation_->addAcceleration
     (
-        *interactions_, cloud_, search_, U, cloud_.acceleration
+        *interactions_, cloud_, search_, ghosts_, U, cloud_.acceleration
     );
 
     addBarrier(cloud_.acceleration);

@@ -161,8 +161,10 @@ private:
         //- The particles
         sphCloud cloud_;
 
-        //- Neighbour lists, wall contacts and the radii they used
+        //- Neighbour lists, mirror ghosts, wall contacts and the radii they
+        //- used
         neighbourSearch search_;
+        sphGhosts ghosts_;
         wallContacts contacts_;
         scalarField searchRadius_;
 
@@ -241,6 +243,7 @@ public:
             const periodicBox& periodic() const { return periodic_; }
             const neighbourSearch& search() const { return search_; }
             const wallContacts& contacts() const { return contacts_; }
+            const sphGhosts& ghosts() const { return ghosts_; }
             bool variableH() const { return densityControls_.variableH; }
             scalar hRatio() const { return hRatio_; }
             const vector& bodyForce() const { return bodyForce_; }

@@ -39,9 +39,14 @@ Foam::walls::circle::circle
     fluidInside_
     (
         sphDict::getChoice(dict, "fluid", {"inside", "outside"}) == "inside"
+    ),
+    mirror_
+    (
+        sphDict::getChoiceOrDefault(dict, "boundary", "gamma", {"gamma", "mirror"})
+     == "mirror"
     )
 {
-    sphDict::checkKeywords(dict, {"type", "centre", "radius", "fluid"});
+    sphDict::checkKeywords(dict, {"type", "centre", "radius", "fluid", "boundary"});
     if (dim < 2)
     {
         FatalIOErrorInFunction(dict)
@@ -55,6 +60,36 @@ Foam::walls::circle::circle
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+void Foam::walls::circle::mirror
+(
+    const point& x,
+    point& ghost,
+    tensor& jacobian,
+    scalar& distance
+) const
+{
+    const vector d(x.x() - centre_.x(), x.y() - centre_.y(), 0);
+    const scalar r = mag(d);
+    distance = fluidInside_ ? radius_ - r : r - radius_;
+    if (r < VSMALL)
+    {
+        ghost = x;
+        jacobian = tensor::I;
+        return;
+    }
+    const vector e = d/r;
+    const scalar s = 2*radius_ - r;
+    ghost = point(centre_.x(), centre_.y(), x.z()) + s*e;
+
+    // dG/dx = (s/r)(I - e e) - e e in the plane, 1 along z
+    const tensor ee = e*e;
+    tensor P = tensor::I - ee;
+    P.zz() = 0;
+    jacobian = (s/r)*P - ee;
+    jacobian.zz() = 1;
+}
+
+
 void Foam::walls::circle::contacts
 (
     const vectorField& x,
@@ -62,6 +97,10 @@ void Foam::walls::circle::contacts
     DynamicList<contact>& result
 ) const
 {
+    if (mirror_)
+    {
+        return;
+    }
     const scalar sign = fluidInside_ ? -1 : 1;
     forAll(x, i)
     {

@@ -18,8 +18,11 @@ Description
             centre  (0 0 0);
             radius  5;
             fluid   inside;         // inside | outside
+            boundary gamma;         // gamma (default) | mirror
         }
     \endverbatim
+    With boundary mirror, the ghost of a particle at radius rho is its
+    radial reflection c + (2R - rho) e_r, with velocity dG/dx v.
 
 SourceFiles
     circleWall.C
@@ -52,6 +55,9 @@ class circle
         scalar radius_;
         bool fluidInside_;
 
+        //- Mirror ghosts (radial reflection) instead of the gamma correction
+        bool mirror_;
+
 
 public:
 
@@ -75,6 +81,19 @@ public:
 
 
     // Member Functions
+
+        virtual bool ghostMirror() const
+        {
+            return mirror_;
+        }
+
+        virtual void mirror
+        (
+            const point& x,
+            point& ghost,
+            tensor& jacobian,
+            scalar& distance
+        ) const;
 
         virtual void contacts
         (

@@ -32,9 +32,14 @@ Foam::walls::plane::plane
 :
     sphWall(name, dim),
     origin_(dict.get<point>("point")),
-    normal_(sphDict::getDirection(dict, "normal"))
+    normal_(sphDict::getDirection(dict, "normal")),
+    mirror_
+    (
+        sphDict::getChoiceOrDefault(dict, "boundary", "gamma", {"gamma", "mirror"})
+     == "mirror"
+    )
 {
-    sphDict::checkKeywords(dict, {"type", "point", "normal"});
+    sphDict::checkKeywords(dict, {"type", "point", "normal", "boundary"});
 
     const vector projected(project(normal_));
     if (mag(projected) < 1e-6)
@@ -69,7 +74,8 @@ Foam::walls::plane::plane
 :
     sphWall(name, dim),
     origin_(origin),
-    normal_(normal)
+    normal_(normal),
+    mirror_(false)
 {}
 
 
@@ -82,6 +88,10 @@ void Foam::walls::plane::contacts
     DynamicList<contact>& result
 ) const
 {
+    if (mirror_)
+    {
+        return;
+    }
     forAll(x, i)
     {
         const scalar y = (x[i] - origin_) & normal_;

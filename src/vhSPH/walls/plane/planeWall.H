@@ -15,6 +15,7 @@ Description
             type    plane;
             point   (0 0 0);
             normal  (1 0 0);        // into the fluid; any length but zero
+            boundary gamma;         // gamma (default) | mirror
         }
     \endverbatim
 
@@ -47,6 +48,9 @@ class plane
 
         point origin_;
         vector normal_;
+
+        //- Mirror ghosts instead of the gamma correction
+        bool mirror_;
 
 
 public:
@@ -89,6 +93,24 @@ public:
         const vector& normal() const
         {
             return normal_;
+        }
+
+        virtual bool ghostMirror() const
+        {
+            return mirror_;
+        }
+
+        virtual void mirror
+        (
+            const point& x,
+            point& ghost,
+            tensor& jacobian,
+            scalar& distance
+        ) const
+        {
+            distance = (x - origin_) & normal_;
+            ghost = x - 2*distance*normal_;
+            jacobian = tensor::I - 2*(normal_*normal_);
         }
 
         virtual void contacts

@@ -14,6 +14,9 @@ Description
                      cylinder along z)
       - polygon      closed polygon, fluid inside or outside
       - meshPatches  the planar patches of the background mesh
+    plane and circle walls take 'boundary gamma;' (default: the paper's
+    gamma correction and contact force) or 'boundary mirror;' (mirror ghosts
+    of the particles near the wall, sphGhosts: no pull towards the wall).
       - symmetryPlane  a mirror: the particles near it see their mirror
                      images (no gamma correction); exact for a plane, as the
                      paper treats the wall of its dam break
@@ -38,6 +41,7 @@ SourceFiles
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
 #include "Pair.H"
+#include "tensor.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -140,6 +144,28 @@ public:
         virtual Pair<vector> mirrorPlane() const
         {
             return Pair<vector>(Zero, Zero);
+        }
+
+        //- Whether particles near the wall get mirror ghosts (boundary
+        //- mirror) instead of the gamma correction
+        virtual bool ghostMirror() const
+        {
+            return false;
+        }
+
+        //- The mirror G(x) of a point, the Jacobian dG/dx, and the signed
+        //- distance of x to the wall (positive in the fluid)
+        virtual void mirror
+        (
+            const point& x,
+            point& ghost,
+            tensor& jacobian,
+            scalar& distance
+        ) const
+        {
+            ghost = x;
+            jacobian = tensor::I;
+            distance = GREAT;
         }
 
         //- Append the contacts of every particle closer than reach[i]

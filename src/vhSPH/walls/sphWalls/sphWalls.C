@@ -99,6 +99,60 @@ Foam::List<Foam::Pair<Foam::vector>> Foam::sphWalls::mirrors() const
 }
 
 
+void Foam::sphWalls::buildGhosts
+(
+    const vectorField& x,
+    const scalarField& reach,
+    const labelUList& ids,
+    sphGhosts& ghosts,
+    DynamicList<label>& ghostIds
+) const
+{
+    const label n = x.size();
+    ghosts.clear(n);
+    ghostIds.clear();
+
+    labelList mirrorWalls;
+    forAll(walls_, w)
+    {
+        if (walls_[w].ghostMirror()) mirrorWalls.append(w);
+    }
+    if (mirrorWalls.empty())
+    {
+        return;
+    }
+
+    label idBase = 0;
+    forAll(ids, i) idBase = max(idBase, ids[i] + 1);
+    const label nW = mirrorWalls.size();
+
+    DynamicList<point> pos;
+    DynamicList<label> parent;
+    DynamicList<tensor> jac;
+    for (label i = 0; i < n; ++i)
+    {
+        forAll(mirrorWalls, k)
+        {
+            point g;
+            tensor J;
+            scalar y;
+            walls_[mirrorWalls[k]].mirror(x[i], g, J, y);
+            if (y >= 0 && y < reach[i])
+            {
+                pos.append(g);
+                parent.append(i);
+                jac.append(J);
+                ghostIds.append(idBase + ids[i]*nW + k);
+            }
+        }
+        ghosts.offsets[i + 1] = parent.size();
+    }
+    ghosts.position = pointField(std::move(pos));
+    ghosts.parent.transfer(parent);
+    ghosts.jacobian = tensorField(std::move(jac));
+}
+
+
 Foam::sphWalls::crossing Foam::sphWalls::behind
 (
     const wallContacts& contacts,
@@ -108,14 +162,25 @@ Foam::sphWalls::crossing Foam::sphWalls::behind
     crossing result;
     forAll(walls_, w)
     {
-        if (!walls_[w].isMirror())
+        const bool plane = walls_[w].isMirror();
+        if (!plane && !walls_[w].ghostMirror())
         {
             continue;
         }
-        const Pair<vector> plane(walls_[w].mirrorPlane());
+        const Pair<vector> mp(plane ? walls_[w].mirrorPlane() : Pair<vector>());
         forAll(x, i)
         {
-            const scalar y = (x[i] - plane.first()) & plane.second();
+            scalar y;
+            if (plane)
+            {
+                y = (x[i] - mp.first()) & mp.second();
+            }
+            else
+            {
+                point g;
+                tensor J;
+                walls_[w].mirror(x[i], g, J, y);
+            }
             if (y < 0)
             {
                 ++result.count;

@@ -26,6 +26,7 @@ SourceFiles
 
 #include "sphWall.H"
 #include "wallContacts.H"
+#include "sphGhosts.H"
 #include "PtrList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -106,6 +107,18 @@ public:
 
         //- The symmetry planes (point, unit normal)
         List<Pair<vector>> mirrors() const;
+
+        //- Mirror ghosts of the particles within reach[i] of the walls with
+        //- boundary mirror, and their ids (for the search), from the
+        //- particles' ids
+        void buildGhosts
+        (
+            const vectorField& x,
+            const scalarField& reach,
+            const labelUList& ids,
+            sphGhosts& ghosts,
+            DynamicList<label>& ghostIds
+        ) const;
 };
 
 

@@ -1,0 +1,96 @@
+#!/usr/bin/python3
+"""circularDamWet: the paper's 8.2.2 against a radial shallow-water solution.
+
+  validate.py [--case DIR] [--assert] [--plots]
+
+A column r < 0.5 m of depth 1 m in a walled pond r < 5 m of depth 0.5 m,
+released at t = 0.  Reference: the axisymmetric shallow-water equations by
+finite volumes on annuli (scripts/radialShallowWater.py: HLL fluxes, MUSCL,
+SSP-RK2, 4000 cells, wall at r = 5 m).  Measures, at t = 0.2, 0.4, 0.8 s:
+the L1 error of the particles' depths against the reference at their radii,
+weighted by the particles' areas, over the pond (and within the disturbed
+region), relative to the initial outer depth; the total mass; particles
+beyond the wall.
+"""
+import argparse
+import json
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
+import circularDam  # noqa: E402
+import vhsphcase  # noqa: E402
+
+R1, R2, D1, D2 = 0.5, 5.0, 1.0, 0.5
+TIMES = [0.2, 0.4, 0.8]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--case", default=".")
+    ap.add_argument("--assert", dest="check", action="store_true")
+    ap.add_argument("--plots", action="store_true")
+    a = ap.parse_args()
+
+    case = vhsphcase.Case(a.case)
+    r_ref, d_refs = circularDam.reference(R2, lambda r: np.where(r <= R1, D1, D2), TIMES, wall=True)
+
+    fields = ["mass", "rho", "depth"]
+    res = {"times": TIMES, "L1": [], "L1disturbed": [], "max": []}
+    clouds = []
+    for t, dref in zip(TIMES, d_refs):
+        c = circularDam.cloud_at(case, t, fields)
+        clouds.append(c)
+        e = circularDam.profile_errors(c, r_ref, dref, D2)
+        # the disturbed region: out to where the reference departs from D2
+        moved = r_ref[np.abs(dref - D2) > 1e-3]
+        r_dist = (moved.max() if moved.size else R1) + 0.5
+        ed = circularDam.profile_errors(c, r_ref, dref, D2, r_limit=r_dist)
+        res["L1"].append(e["L1"])
+        res["max"].append(e["max"])
+        res["L1disturbed"].append(ed["L1"])
+
+    masses, counts, rmax = [], [], 0.0
+    for tn in case.times():
+        c = case.cloud(tn, ["mass"])
+        masses.append(float(c["mass"].sum()))
+        counts.append(len(c["mass"]))
+        rmax = max(rmax, float(np.hypot(c["positions"][:, 0], c["positions"][:, 1]).max()))
+    res["massRelChange"] = float(np.max(np.abs(np.array(masses)/masses[0] - 1)))
+    res["particles"] = counts
+    res["maxRadius"] = rmax
+
+    print("circularDamWet against the radial reference (%d particles)" % counts[0])
+    for t, l1, l1d, mx in zip(TIMES, res["L1"], res["L1disturbed"], res["max"]):
+        print("  t = %.1f s: depth L1 %.3e of the outer depth (%.3e within the disturbed region), max %.3e"
+              % (t, l1, l1d, mx))
+    print("  mass: max rel. change %.3e; particles %d..%d; largest radius %.6f m (wall at %g)"
+          % (res["massRelChange"], min(counts), max(counts), rmax, R2))
+    with open(os.path.join(a.case, "validation.json"), "w") as f:
+        json.dump(res, f, indent=1)
+
+    if a.plots:
+        circularDam.plot_profiles([[c] for c in clouds], TIMES, r_ref, d_refs,
+                                  os.path.join(a.case, "profiles.png"),
+                                  "circularDamWet: depth against radius", 3.5)
+        c0 = case.cloud(case.times()[0], fields)
+        circularDam.plot_top([[c0] + clouds], [0.0] + TIMES, os.path.join(a.case, "topView.png"),
+                             "circularDamWet: top view, depth (paper Figs. 12-13)", extent=3.5,
+                             vmin=0.35, vmax=0.7)
+
+    if a.check:
+        checks = [("depth L1 at t = %.1f s below 3%% of the outer depth" % t, l1 < 0.03, l1)
+                  for t, l1 in zip(TIMES, res["L1"])]
+        checks.append(("mass exact (1e-14), no particle lost",
+                       res["massRelChange"] < 1e-14 and len(set(counts)) == 1, res["massRelChange"]))
+        checks.append(("no particle beyond the outer wall", rmax <= R2, rmax - R2))
+        for name, ok, v in checks:
+            print("%s circularDamWet: %s (%.3e)" % ("PASS" if ok else "FAIL", name, v))
+        return 0 if all(c[1] for c in checks) else 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
