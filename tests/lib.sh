@@ -1,0 +1,56 @@
+#------------------------------------------------------------------------------
+# vhSPHFoam: helpers for the scripted tests (sourced by tests/NN-*.sh)
+#
+#     . "$(dirname "$0")/lib.sh" "$1"     # $1: the run directory
+#
+# pass NAME [VALUE]  /  fail NAME [VALUE]  print the lines ./Alltest counts;
+# check NAME COMMAND...                    pass if COMMAND succeeds
+# newCase TUTORIAL DIR                     a clean copy of a tutorial
+# setEntry FILE KEY VALUE                  foamDictionary -set
+#------------------------------------------------------------------------------
+
+testName="$(basename "$0" .sh)"
+runDir="${1:-$(pwd)/testRuns/$testName}"
+VHSPH_TOP="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+
+. "$VHSPH_TOP/etc/bashrc" || { echo "FAIL $testName: no environment"; exit 1; }
+. "$VHSPH_TOP/etc/RunFunctions"
+
+rm -rf "$runDir"
+mkdir -p "$runDir"
+
+pass() { echo "PASS $testName: $*"; }
+fail() { echo "FAIL $testName: $*"; }
+info() { echo "INFO $testName: $*"; }
+
+check()
+{
+    local name="$1"; shift
+    if "$@" > /dev/null 2>&1; then pass "$name"; else fail "$name"; fi
+}
+
+newCase()
+{
+    local tut="$VHSPH_TOP/tutorials/$1" dst="$2"
+    rm -rf "$dst"
+    mkdir -p "$dst"
+    cp -r "$tut"/system "$tut"/constant "$dst"/
+    mkdir -p "$dst/0"
+    for f in "$tut"/*.py; do [ -f "$f" ] && cp "$f" "$dst"/; done
+    # the validation scripts find the shared ones beside the tutorials
+    mkdir -p "$dst/../scripts"
+    cp "$VHSPH_TOP"/tutorials/shallowWater/scripts/*.py "$dst/../scripts/"
+}
+
+setEntry()
+{
+    foamDictionary -entry "$2" -set "$3" "$1" > /dev/null
+}
+
+# A solver run that must succeed
+solve()
+{
+    (cd "$1" && runApplication blockMesh && runApplication sphSetParticles \
+        && runApplication vhSPHFoam) || { fail "run in $1 (see its log.*)"; return 1; }
+}
+#------------------------------------------------------------------------------
