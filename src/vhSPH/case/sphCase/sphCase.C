@@ -632,6 +632,10 @@ void Foam::sphCase::evolve()
     {
         Info<< ", list rebuilds " << st.nRebuilds;
     }
+    if (st.nMirrorSwaps)
+    {
+        Info<< ", put back behind mirrors " << st.nMirrorSwaps;
+    }
     Info<< endl;
 
     checkStep();

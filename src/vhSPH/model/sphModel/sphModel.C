@@ -420,9 +420,15 @@ void Foam::sphModel::step(const scalar dt)
     // Kick and drift (59)-(61); the old acceleration is kept for the
     // predicted velocity
     vectorField vHalf(cloud_.velocity);
-    const vectorField aOld(cloud_.acceleration);
+    vectorField aOld(cloud_.acceleration);
     asArray(vHalf) += (0.5*dt)*asArray(aOld);
     asArray(cloud_.position) += dt*asArray(vHalf);
+
+    // A particle behind a mirror wall has swapped places with its image:
+    // put it back (x -> G(x), v -> dG/dx v), which leaves the mirrored
+    // system as it was
+    stats_.nMirrorSwaps =
+        walls_.reflectBehindMirrors(cloud_.position, vHalf, aOld);
     if (periodic_.any())
     {
         for (label i = 0; i < n; ++i)

@@ -117,6 +117,7 @@ public:
         scalar meanNeighbours = 0;
         scalar meanIterations = 0;
         sphWalls::crossing behindWall;
+        label nMirrorSwaps = 0;
     };
 
 

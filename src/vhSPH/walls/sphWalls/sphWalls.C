@@ -153,6 +153,55 @@ void Foam::sphWalls::buildGhosts
 }
 
 
+Foam::label Foam::sphWalls::reflectBehindMirrors
+(
+    vectorField& x,
+    vectorField& v,
+    vectorField& a
+) const
+{
+    label count = 0;
+    forAll(walls_, w)
+    {
+        const sphWall& wall = walls_[w];
+        if (wall.isMirror())
+        {
+            const Pair<vector> plane(wall.mirrorPlane());
+            const vector& n = plane.second();
+            forAll(x, i)
+            {
+                const scalar y = (x[i] - plane.first()) & n;
+                if (y < 0)
+                {
+                    x[i] -= 2*y*n;
+                    v[i] -= 2*(v[i] & n)*n;
+                    a[i] -= 2*(a[i] & n)*n;
+                    ++count;
+                }
+            }
+        }
+        else if (wall.ghostMirror())
+        {
+            forAll(x, i)
+            {
+                point g;
+                tensor J;
+                scalar y;
+                wall.mirror(x[i], g, J, y);
+                if (y < 0)
+                {
+                    x[i] = g;
+                    v[i] = J & v[i];
+                    a[i] = J & a[i];
+                    ++count;
+                }
+            }
+        }
+    }
+    return count;
+}
+
+
 Foam::sphWalls::crossing Foam::sphWalls::behind
 (
     const wallContacts& contacts,

@@ -108,6 +108,15 @@ public:
         //- The symmetry planes (point, unit normal)
         List<Pair<vector>> mirrors() const;
 
+        //- Put particles behind a mirror wall (symmetry plane or boundary
+        //- mirror) back: x -> G(x), and v, a -> dG/dx v, a; their number
+        label reflectBehindMirrors
+        (
+            vectorField& x,
+            vectorField& v,
+            vectorField& a
+        ) const;
+
         //- Mirror ghosts of the particles within reach[i] of the walls with
         //- boundary mirror, and their ids (for the search), from the
         //- particles' ids
