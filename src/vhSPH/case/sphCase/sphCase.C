@@ -9,6 +9,8 @@
 #include "uniformDimensionedFields.H"
 #include "OSspecific.H"
 #include "IFstream.H"
+#include <cstdio>
+#include <cstdlib>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -76,6 +78,7 @@ Foam::sphCase::sphCase(Time& runTime, const fvMesh& mesh)
     wallCrossing_(checkAction::fatal),
     outsideMesh_(checkAction::fatal),
     minDeltaTRatio_(1e-4),
+    written_(),
     wallCrossings_(0),
     maxBehindWall_(0),
     initialTotals_(),
@@ -192,13 +195,18 @@ void Foam::sphCase::start()
         wallCrossings_ = state.getOrDefault<label>("wallCrossings", 0);
         runTime_.setTime(t, index);
         model.restart();
-        model.setDissipated(state.getOrDefault<scalar>("dissipatedEnergy", 0));
+        model.setDissipated
+        (
+            state.getOrDefault<scalar>("dissipatedEnergy", 0),
+            state.getOrDefault<scalar>("dissipationRate", 0)
+        );
         if (state.found("initialEnergy"))
         {
             initialTotals_ = model.computeTotals();
             initialTotals_.kinetic = state.get<scalar>("initialEnergy");
             initialTotals_.internal = 0;
             initialTotals_.potential = 0;
+            initialTotals_.wallContact = 0;
         }
         Info<< "Restart from the written state at time " << runTime_.timeName()
             << " (time index " << index << ", last deltaT " << lastDeltaT_
@@ -410,7 +418,7 @@ void Foam::sphCase::fault(const checkAction action, const string& message)
         cloud.density = backup_.density;
         cloud.densityRate = backup_.densityRate;
         cloud.smoothingLength = backup_.smoothingLength;
-        model_->setDissipated(backup_.dissipated);
+        model_->setDissipated(backup_.dissipated, 0);
         model_->eos().correct
         (
             cloud.density, cloud.pressure, cloud.soundSpeed,
@@ -513,12 +521,28 @@ void Foam::sphCase::writeCloud()
     state.add("deltaT", lastDeltaT_);
     state.add("firstDeltaT", firstDeltaT_);
     state.add("dissipatedEnergy", model.dissipated());
+    state.add("dissipationRate", model.dissipationRate());
     state.add("initialEnergy", t0.energy());
     state.add("wallCrossings", wallCrossings_);
     state.add("nParticles", cloud.size());
     io_.writeDictionary("uniform", "vhSPHState", state);
 
     io_.endWrite();
+
+    // purgeWrite: keep the last N time directories this run wrote
+    const label purge = runTime_.controlDict().getOrDefault<label>("purgeWrite", 0);
+    if (written_.empty() || written_.last() != timeName)
+    {
+        written_.append(timeName);
+    }
+    if (purge > 0)
+    {
+        while (written_.size() > purge)
+        {
+            rmDir(runTime_.path()/written_[0]);
+            written_.remove(0);
+        }
+    }
 }
 
 
@@ -567,7 +591,13 @@ void Foam::sphCase::setDeltaT()
     {
         const scalar interval = cd.get<scalar>("writeInterval");
         const scalar k = std::floor(t/interval + 1e-9);
-        const scalar remaining = (k + 1)*interval - t;
+
+        // The next write time as the double nearest its decimal value (so
+        // that 3 x 0.05 is the 0.15 an endTime or startTime of 0.15 is, and
+        // a run stopped there and restarted takes the same steps)
+        char buf[64];
+        std::snprintf(buf, sizeof(buf), "%.15g", (k + 1)*interval);
+        const scalar remaining = std::strtod(buf, nullptr) - t;
         if (dt >= remaining*(1 - 1e-9))
         {
             dt = remaining;

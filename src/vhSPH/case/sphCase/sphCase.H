@@ -109,6 +109,9 @@ private:
         checkAction outsideMesh_;
         scalar minDeltaTRatio_;
 
+        //- Time directories written by this run (for purgeWrite)
+        DynamicList<word> written_;
+
         //- Particles found behind a wall, summed over steps
         label wallCrossings_;
 

@@ -409,6 +409,10 @@ void Foam::sphModel::restart()
         cloud_.density, cloud_.pressure, cloud_.soundSpeed,
         cloud_.internalEnergy
     );
+
+    // The lists and contacts of the written state (the time step's barrier
+    // limit and the statistics use them), as the run that wrote it had them
+    buildLists();
     collectStatistics();
 }
 

@@ -250,7 +250,12 @@ public:
             const vector& bodyForce() const { return bodyForce_; }
             const stepStatistics& statistics() const { return stats_; }
             scalar dissipated() const { return dissipated_; }
-            void setDissipated(const scalar e) { dissipated_ = e; }
+            scalar dissipationRate() const { return dissipationRate_; }
+            void setDissipated(const scalar e, const scalar rate)
+            {
+                dissipated_ = e;
+                dissipationRate_ = rate;
+            }
 
             sphCloud& cloud() { return cloud_; }
             const sphCloud& cloud() const { return cloud_; }

@@ -1,0 +1,693 @@
+#!/bin/bash
+# Bad input: the mistakes a new user makes in a case, one at a time.
+#
+# A good base case (damBreak1DLine, and circularDamWet at dx 0.2 where a
+# 2-D case is needed) is prepared once; each mistake is a copy of it with
+# one thing broken, run through vhSPHFoam or sphSetParticles.  A mistake
+# PASSes only when the program
+#   1. exits non-zero (within 20 s: a timeout or a crash is a FAIL),
+#   2. says "FOAM FATAL" and names the offending file and the entry or field
+#      (case-insensitive, in the text from "FOAM FATAL" on); for a cloud
+#      file the field is the file, and where a generic message would leave
+#      the user guessing (a list shorter than its count, a value not shown)
+#      the message must also say what is wrong,
+#   3. writes nothing: the case's listing and the checksums of every file
+#      under 0/ are as before, and no vhSPH-writing-* directory is left.
+# The unmodified base runs too and must exit 0 and write its time
+# directories, to show that the checks tell good from bad.
+. "$(dirname "$0")/lib.sh" "$1"
+
+maxSeconds=20
+nMistakes=0
+nGood=0
+
+#------------------------------------------------------------------------------
+# Helpers
+
+# A FoamFile dictionary: foamFile FILE CLASS LOCATION OBJECT, body on stdin
+foamFile()
+{
+    {
+        printf 'FoamFile\n{\n    version     2.0;\n    format      ascii;\n'
+        printf '    class       %s;\n    location    "%s";\n    object      %s;\n}\n\n' \
+            "$2" "$3" "$4"
+        cat
+    } > "$1"
+}
+
+# The state a run must not touch: the entries of the case (without the
+# logs) and the checksums of every file under 0/ (one find: the machine may
+# be busy, and processes cost)
+snapshot()
+{
+    find "$1" -mindepth 1 \
+        \( -path "$1/0/*" -type f -exec md5sum {} + \) \
+     -o \( -path "$1/*/*" ! -path "$1/0/*" -prune \) \
+     -o \( -path "$1/*" ! -path "$1/*/*" ! -name 'log.*' -printf '%P\n' \)
+}
+
+# A fresh copy of base directory $1 as case $c (numbered: the names of the
+# case and its files must not be what the checks look for in the messages)
+newMistake()
+{
+    nMistakes=$((nMistakes + 1))
+    c="$runDir/cases/$(printf 'm%03d' "$nMistakes")"
+    rm -rf "$c"
+    mkdir -p "$runDir/cases"
+    cp -r "$1" "$c"
+    mistakeBase="$1"
+    props="$c/constant/sphProperties"
+    ctrl="$c/system/controlDict"
+    setd="$c/system/sphSetParticlesDict"
+    cloud="$c/0/lagrangian/water"
+}
+
+# runIn DIR APP: run APP in DIR, log to DIR/log.APP; sets rc, seconds and
+# timedOut (killed after maxSeconds)
+runIn()
+{
+    local t0="$EPOCHREALTIME"
+    (cd "$1" && timeout -k 5 "$maxSeconds" "$2" > "log.$2" 2>&1 < /dev/null)
+    rc=$?
+    local ms=$(( (${EPOCHREALTIME/./} - ${t0/./})/1000 ))
+    seconds="$((ms/1000)).$(( (ms % 1000)/100 ))"
+    timedOut=$(( rc == 124 || ms >= 1000*maxSeconds ))
+}
+
+# badRun NAME APP FILE ENTRY: run APP in $c and check the three conditions;
+# FILE and ENTRY are extended regular expressions that the fatal message
+# must match (case-insensitive)
+badRun()
+{
+    local name="$1" app="$2" file="$3" key="$4"
+    local before after msg
+    local why=()
+    if diff -rq -x 'log.*' "$mistakeBase" "$c" > /dev/null
+    then
+        fail "$name: the case is the same as its base (the script did not make the mistake)"
+        return
+    fi
+    before=$(snapshot "$c")
+    runIn "$c" "$app"
+    after=$(snapshot "$c")
+    msg=$(sed -n '/FOAM FATAL/,$p' "$c/log.$app")
+
+    if [ "$timedOut" -eq 1 ]
+    then
+        why+=("timed out after $maxSeconds s (exit status $rc)")
+    elif [ "$rc" -eq 0 ]
+    then
+        why+=("exit status 0")
+    elif [ "$rc" -gt 128 ]
+    then
+        why+=("crashed (exit status $rc, signal $((rc - 128)))")
+    fi
+    if [ -z "$msg" ]
+    then
+        why+=("no FOAM FATAL message")
+    else
+        [[ ${msg,,} =~ ${file,,} ]] || why+=("message does not name the file /$file/")
+        [[ ${msg,,} =~ ${key,,} ]] || why+=("message does not name the entry /$key/")
+    fi
+    if [ "$before" != "$after" ]
+    then
+        why+=("wrote files: $(diff <(echo "$before") <(echo "$after") \
+            | sed -n 's/^> //p' | awk '{print $NF}' | tr '\n' ' ')")
+    fi
+    if [ -n "$(find "$c" -maxdepth 1 -name 'vhSPH-writing-*')" ]
+    then
+        why+=("left a vhSPH-writing-* directory")
+    fi
+
+    local where="$app in $(basename "$c"), ${seconds} s"
+    if [ "${#why[@]}" -eq 0 ]
+    then
+        pass "$name ($where)"
+    else
+        local IFS=';'
+        fail "$name ($where): ${why[*]}"
+        unset IFS
+        if [ -n "$msg" ]
+        then
+            echo "$msg" | grep -v '^ *$' | head -12 | sed 's/^/    | /'
+        else
+            tail -8 "$c/log.$app" | sed 's/^/    | /'
+        fi
+    fi
+}
+
+# goodRun NAME APP DIR [TIME...]: APP must exit 0 in DIR without a fatal
+# message and write the given time directories (their cloud positions),
+# and the write check of badRun must see that it wrote
+goodRun()
+{
+    local name="$1" app="$2" dir="$3"
+    shift 3
+    local before after
+    local why=()
+    nGood=$((nGood + 1))
+    before=$(snapshot "$dir")
+    runIn "$dir" "$app"
+    after=$(snapshot "$dir")
+    [ "$rc" -eq 0 ] || why+=("exit status $rc")
+    [ "$timedOut" -eq 0 ] || why+=("timed out after $maxSeconds s")
+    grep -q "FOAM FATAL" "$dir/log.$app" && why+=("FOAM FATAL in the log")
+    for t in "$@"
+    do
+        [ -f "$dir/$t/lagrangian/water/positions" ] || why+=("no $t/lagrangian/water/positions")
+    done
+    [ "$before" != "$after" ] || why+=("the write check saw nothing written")
+    [ -z "$(find "$dir" -maxdepth 1 -name 'vhSPH-writing-*')" ] \
+        || why+=("left a vhSPH-writing-* directory")
+    if [ "${#why[@]}" -eq 0 ]
+    then
+        pass "good: $name ($app, ${seconds} s)"
+    else
+        local IFS=';'
+        fail "good: $name ($app): ${why[*]}"
+        unset IFS
+        tail -15 "$dir/log.$app" | sed 's/^/    | /'
+        return 1
+    fi
+}
+
+rmEntry() { foamDictionary -entry "$2" -remove "$1" > /dev/null; }
+
+walls() { foamFile "$c/constant/sphWalls" dictionary constant sphWalls; }
+cloudFile() { foamFile "$cloud/$1" "$2" 0/lagrangian/water "$1"; }
+
+# particleLine FILE K: the line number of particle K (from 0) of a
+# positions file
+particleLine()
+{
+    echo $(( $(grep -n '^($' "$1" | head -1 | cut -d: -f1) + 1 + $2 ))
+}
+
+# A scalar field of the 1-D base written out value by value
+listOf()
+{
+    local n="$1" value="$2"
+    echo "$n"
+    echo "("
+    for ((i = 0; i < n; ++i)); do echo "$value"; done
+    echo ")"
+}
+
+
+#------------------------------------------------------------------------------
+# The good base cases
+
+b1="$runDir/base1D"
+newCase shallowWater/damBreak1DLine "$b1"
+setEntry "$b1/system/controlDict" endTime 0.01
+setEntry "$b1/system/controlDict" writeInterval 0.005
+(cd "$b1" && runApplication blockMesh) || { fail "blockMesh of the 1-D base"; exit 1; }
+rm -rf "$b1/0"/*
+goodRun "1-D base cloud" sphSetParticles "$b1" 0 || exit 1
+
+b2="$runDir/base2D"
+newCase shallowWater/circularDamWet "$b2"
+setEntry "$b2/system/sphSetParticlesDict" dx 0.2
+setEntry "$b2/system/controlDict" endTime 0.01
+setEntry "$b2/system/controlDict" writeInterval 0.005
+(cd "$b2" && runApplication blockMesh) || { fail "blockMesh of the 2-D base"; exit 1; }
+rm -rf "$b2/0"/*
+goodRun "2-D base cloud" sphSetParticles "$b2" 0 || exit 1
+
+# Bases without a cloud, for sphSetParticles (a cloud must not appear)
+b1e="$runDir/base1Dempty"
+cp -r "$b1" "$b1e"
+rm -rf "$b1e"/0/* "$b1e"/log.*
+b2e="$runDir/base2Dempty"
+cp -r "$b2" "$b2e"
+rm -rf "$b2e"/0/* "$b2e"/log.*
+rm -f "$b1"/log.* "$b2"/log.*
+
+# The solver on the good bases (copies: the bases stay at time 0)
+good="$runDir/good1D"
+cp -r "$b1" "$good"
+goodRun "unmodified 1-D base, two writes" vhSPHFoam "$good" 0.005 0.01
+good="$runDir/good2D"
+cp -r "$b2" "$good"
+goodRun "unmodified 2-D base, two writes" vhSPHFoam "$good" 0.005 0.01
+
+
+#------------------------------------------------------------------------------
+# constant/sphProperties (vhSPHFoam)
+
+newMistake "$b1"; rmEntry "$props" nDimensions
+badRun "sphProperties: nDimensions missing" vhSPHFoam sphProperties nDimensions
+
+newMistake "$b1"; setEntry "$props" nDimensions 4
+badRun "sphProperties: nDimensions 4" vhSPHFoam sphProperties nDimensions
+
+newMistake "$b1"; setEntry "$props" nDimensions 2
+badRun "sphProperties: nDimensions 2 on the 1-D mesh" vhSPHFoam sphProperties nDimensions
+
+newMistake "$b1"; setEntry "$props" nDimensions 1.5
+badRun "sphProperties: nDimensions 1.5" vhSPHFoam sphProperties nDimensions
+
+newMistake "$b1"; rmEntry "$props" nDimensions; setEntry "$props" nDimension 1
+badRun "sphProperties: nDimension (misspelt, required)" vhSPHFoam sphProperties nDimension
+
+newMistake "$b1"; setEntry "$props" kernel cubicSplin
+badRun "sphProperties: kernel cubicSplin (unknown)" vhSPHFoam sphProperties "kernel.*cubicSplin|cubicSplin.*kernel"
+
+newMistake "$b1"; rmEntry "$props" kernel
+badRun "sphProperties: kernel missing" vhSPHFoam sphProperties kernel
+
+newMistake "$b1"; sed -i 's/^\(kernel *cubicSpline\);/\1/' "$props"
+badRun "sphProperties: no ';' after 'kernel cubicSpline'" vhSPHFoam sphProperties kernel
+
+newMistake "$b1"; rmEntry "$props" hRatio; setEntry "$props" hRatoi 1.3
+badRun "sphProperties: hRatoi 1.3 (misspelt, optional)" vhSPHFoam sphProperties hRatoi
+
+newMistake "$b1"; sed -i 's/^density$/densty/' "$props"
+badRun "sphProperties: densty {...} (misspelt, optional)" vhSPHFoam sphProperties densty
+
+newMistake "$b1"; setEntry "$props" gravity "(0 0 -9.81)"
+badRun "sphProperties: unknown entry gravity" vhSPHFoam sphProperties gravity
+
+newMistake "$b1"; setEntry "$props" hRatio 0
+badRun "sphProperties: hRatio 0" vhSPHFoam sphProperties hRatio
+
+newMistake "$b1"; setEntry "$props" hRatio -1
+badRun "sphProperties: hRatio -1" vhSPHFoam sphProperties hRatio
+
+newMistake "$b1"; setEntry "$props" hRatio large
+badRun "sphProperties: hRatio large (a word)" vhSPHFoam sphProperties hRatio
+
+newMistake "$b1"; setEntry "$props" smoothingLength varible
+badRun "sphProperties: smoothingLength varible" vhSPHFoam sphProperties smoothingLength
+
+newMistake "$b1"; setEntry "$props" wallCorrection exakt
+badRun "sphProperties: wallCorrection exakt (unknown)" vhSPHFoam sphProperties wallCorrection
+
+newMistake "$b1"; setEntry "$props" wallCorrection paperFit
+badRun "sphProperties: wallCorrection paperFit in 1-D" vhSPHFoam sphProperties wallCorrection
+
+newMistake "$b1"; setEntry "$props" density/tolerance 0
+badRun "sphProperties: density tolerance 0" vhSPHFoam sphProperties tolerance
+
+newMistake "$b1"; setEntry "$props" density/tolerance -1e-12
+badRun "sphProperties: density tolerance -1e-12" vhSPHFoam sphProperties tolerance
+
+newMistake "$b1"; setEntry "$props" density/maxIterations 0
+badRun "sphProperties: density maxIterations 0" vhSPHFoam sphProperties maxIterations
+
+newMistake "$b1"; setEntry "$props" density/maxIterations 2.5
+badRun "sphProperties: density maxIterations 2.5" vhSPHFoam sphProperties maxIterations
+
+newMistake "$b1"; setEntry "$props" density 1e-12
+badRun "sphProperties: density 1e-12 (not a dictionary)" vhSPHFoam sphProperties density
+
+newMistake "$b1"; setEntry "$props" neighbourMargin 2
+badRun "sphProperties: neighbourMargin 2" vhSPHFoam sphProperties neighbourMargin
+
+newMistake "$b1"; setEntry "$props" wallBarrier -0.25
+badRun "sphProperties: wallBarrier -0.25" vhSPHFoam sphProperties wallBarrier
+
+newMistake "$b1"; rmEntry "$props" equationOfState
+badRun "sphProperties: equationOfState missing" vhSPHFoam sphProperties equationOfState
+
+newMistake "$b1"; setEntry "$props" equationOfState/type shallowWatr
+badRun "sphProperties: equationOfState type shallowWatr" vhSPHFoam sphProperties "equationOfState|shallowWatr"
+
+newMistake "$b1"; setEntry "$props" equationOfState/rhoW -1000
+badRun "sphProperties: shallowWater rhoW -1000" vhSPHFoam sphProperties rhoW
+
+newMistake "$b1"; rmEntry "$props" equationOfState/rhoW; setEntry "$props" equationOfState/rhow 1000
+badRun "sphProperties: shallowWater rhow (misspelt)" vhSPHFoam sphProperties rhow
+
+newMistake "$b1"; setEntry "$props" equationOfState "{ type tait; rho0 1000; }"
+badRun "sphProperties: tait without c0" vhSPHFoam sphProperties c0
+
+newMistake "$b1"; setEntry "$props" equationOfState "{ type tait; rho0 1000; c0 20; gamma 1; }"
+badRun "sphProperties: tait gamma 1" vhSPHFoam sphProperties gamma
+
+newMistake "$b1"; setEntry "$props" equationOfState "{ type idealGas; gamma 1.4; rho0 1; }"
+badRun "sphProperties: idealGas without p0" vhSPHFoam sphProperties p0
+
+newMistake "$b1"; setEntry "$props" dissipation/type viscous
+badRun "sphProperties: dissipation type viscous (unknown)" vhSPHFoam sphProperties "dissipation|viscous"
+
+newMistake "$b1"; setEntry "$props" dissipation "{ type newtonian; nu 0; }"
+badRun "sphProperties: newtonian nu 0" vhSPHFoam sphProperties nu
+
+newMistake "$b1"; setEntry "$props" dissipation "{ type newtonian; }"
+badRun "sphProperties: newtonian without nu" vhSPHFoam sphProperties nu
+
+newMistake "$b1"; setEntry "$props" dissipation "{ type artificialViscosity; }"
+badRun "sphProperties: artificialViscosity without alpha" vhSPHFoam sphProperties alpha
+
+newMistake "$b1"; setEntry "$props" dissipation "{ type artificialViscosity; alpha -0.1; }"
+badRun "sphProperties: artificialViscosity alpha -0.1" vhSPHFoam sphProperties alpha
+
+newMistake "$b1"; setEntry "$props" periodic "{ y 1; }"
+badRun "sphProperties: periodic y in 1-D" vhSPHFoam sphProperties periodic
+
+newMistake "$b1"; setEntry "$props" periodic "{ x -5; }"
+badRun "sphProperties: periodic length -5" vhSPHFoam sphProperties periodic
+
+newMistake "$b1"; setEntry "$props" periodic "{ x (5 1); }"
+badRun "sphProperties: periodic range (5 1)" vhSPHFoam sphProperties periodic
+
+newMistake "$b1"; setEntry "$props" periodic "{ x 0.01; }"
+badRun "sphProperties: periodic length 0.01 (shorter than the kernel)" vhSPHFoam sphProperties periodic
+
+newMistake "$b1"; setEntry "$props" checks "{ wallCrossing ignore; }"
+badRun "sphProperties: checks wallCrossing ignore" vhSPHFoam sphProperties wallCrossing
+
+newMistake "$b1"; setEntry "$props" checks "{ wallCrosing warn; }"
+badRun "sphProperties: checks wallCrosing (misspelt)" vhSPHFoam sphProperties wallCrosing
+
+newMistake "$b1"; setEntry "$props" checks "{ minDeltaTRatio 2; }"
+badRun "sphProperties: checks minDeltaTRatio 2" vhSPHFoam sphProperties minDeltaTRatio
+
+newMistake "$b1"; setEntry "$props" cloudName waters
+badRun "sphProperties: cloudName waters (no such cloud)" vhSPHFoam sphProperties cloudName
+
+newMistake "$b1"; rm "$props"
+badRun "sphProperties: file missing" vhSPHFoam sphProperties sphProperties
+
+
+#------------------------------------------------------------------------------
+# constant/g (vhSPHFoam)
+
+newMistake "$b1"; setEntry "$c/constant/g" value "(0 0 0)"
+badRun "g: zero gravity for shallow water" vhSPHFoam "constant/g|/g\b" "gravity"
+
+newMistake "$b1"; setEntry "$c/constant/g" value "(0 -9.81)"
+badRun "g: value with two components" vhSPHFoam "constant/g" value
+
+
+#------------------------------------------------------------------------------
+# system/controlDict (vhSPHFoam)
+
+newMistake "$b1"; setEntry "$ctrl" maxCo 0
+badRun "controlDict: maxCo 0" vhSPHFoam controlDict maxCo
+
+newMistake "$b1"; setEntry "$ctrl" maxCo 2
+badRun "controlDict: maxCo 2" vhSPHFoam controlDict maxCo
+
+newMistake "$b1"; setEntry "$ctrl" maxDeltaT -0.01
+badRun "controlDict: maxDeltaT -0.01" vhSPHFoam controlDict maxDeltaT
+
+newMistake "$b1"; setEntry "$ctrl" deltaT 0
+badRun "controlDict: deltaT 0" vhSPHFoam controlDict deltaT
+
+newMistake "$b1"; setEntry "$ctrl" deltaT -1e-4
+badRun "controlDict: deltaT -1e-4" vhSPHFoam controlDict deltaT
+
+newMistake "$b1"; setEntry "$ctrl" writeInterval 0
+badRun "controlDict: writeInterval 0" vhSPHFoam controlDict writeInterval
+
+newMistake "$b1"; setEntry "$ctrl" writeInterval -0.005
+badRun "controlDict: writeInterval -0.005" vhSPHFoam controlDict writeInterval
+
+newMistake "$b1"; setEntry "$ctrl" writeControl timeStep
+badRun "controlDict: writeControl timeStep, writeInterval 0.005" vhSPHFoam controlDict writeInterval
+
+newMistake "$b1e"; setEntry "$ctrl" writeInterval 0
+badRun "controlDict: writeInterval 0 (sphSetParticles)" sphSetParticles controlDict writeInterval
+
+newMistake "$b1"; setEntry "$ctrl" adjustTimeStep perhaps
+badRun "controlDict: adjustTimeStep perhaps" vhSPHFoam controlDict adjustTimeStep
+
+
+#------------------------------------------------------------------------------
+# constant/sphWalls (vhSPHFoam; the 1-D case unless said)
+
+newMistake "$b1"; walls << 'EOF'
+back { type plain; point (0 0 0); normal (1 0 0); }
+EOF
+badRun "sphWalls: type plain (unknown)" vhSPHFoam sphWalls plain
+
+newMistake "$b1"; walls << 'EOF'
+back { point (0 0 0); normal (1 0 0); }
+EOF
+badRun "sphWalls: wall without type" vhSPHFoam sphWalls type
+
+newMistake "$b1"; walls << 'EOF'
+back symmetryPlane;
+EOF
+badRun "sphWalls: non-dictionary entry" vhSPHFoam sphWalls back
+
+newMistake "$b1"; walls << 'EOF'
+back { type plane; point (0 0 0); normal (0 0 0); }
+EOF
+badRun "sphWalls: plane normal (0 0 0)" vhSPHFoam sphWalls normal
+
+newMistake "$b1"; walls << 'EOF'
+back { type plane; point (0 0 0); normal (0 1 0); }
+EOF
+badRun "sphWalls: plane normal (0 1 0), no motion along it" vhSPHFoam sphWalls normal
+
+newMistake "$b1"; walls << 'EOF'
+back { type plane; normal (1 0 0); }
+EOF
+badRun "sphWalls: plane without point" vhSPHFoam sphWalls point
+
+newMistake "$b1"; walls << 'EOF'
+back { type plane; point (0 0 0); normal (1 0 0); boundary reflect; }
+EOF
+badRun "sphWalls: plane boundary reflect" vhSPHFoam sphWalls boundary
+
+newMistake "$b1"; walls << 'EOF'
+back { type plane; point (0 0 0); normal (1 0 0); boundry mirror; }
+EOF
+badRun "sphWalls: plane boundry (misspelt)" vhSPHFoam sphWalls boundry
+
+newMistake "$b1"; walls << 'EOF'
+back { type symmetryPlane; point (0 0 0); normal (1 0 0); }
+cut  { type plane; point (1 0 0); normal (1 0 0); }
+EOF
+badRun "sphWalls: plane at x = 1 cuts the initial cloud" vhSPHFoam sphWalls "'cut'"
+
+newMistake "$b1"; walls << 'EOF'
+back { type symmetryPlane; point (0 0 0); normal (1 1 0); }
+EOF
+badRun "sphWalls: symmetryPlane normal oblique to the line" vhSPHFoam sphWalls normal
+
+newMistake "$b1"; walls << 'EOF'
+back { type circle; centre (0 0 0); radius 5; fluid inside; }
+EOF
+badRun "sphWalls: circle in 1-D" vhSPHFoam sphWalls circle
+
+newMistake "$b1"; walls << 'EOF'
+back { type meshPatches; patches (gat); }
+EOF
+badRun "sphWalls: meshPatches, no such patch" vhSPHFoam sphWalls "gat|patches"
+
+newMistake "$b1"; walls << 'EOF'
+back { type meshPatches; patches (sides); }
+EOF
+badRun "sphWalls: meshPatches on the empty patch" vhSPHFoam sphWalls sides
+
+newMistake "$b1"; walls << 'EOF'
+back { type symmetryPlane; point (0 0 0); normal (1 0 0);
+EOF
+# (a syntax error: OpenFOAM's parser names the file and line, no entry)
+badRun "sphWalls: missing closing brace" vhSPHFoam sphWalls "EOF|end of file|brace"
+
+newMistake "$b2"; walls << 'EOF'
+pond { type circle; centre (0 0 0); radius 0; fluid inside; boundary mirror; }
+EOF
+badRun "sphWalls (2-D): circle radius 0" vhSPHFoam sphWalls radius
+
+newMistake "$b2"; walls << 'EOF'
+pond { type circle; centre (0 0 0); radius 5; fluid sideways; boundary mirror; }
+EOF
+badRun "sphWalls (2-D): circle fluid sideways" vhSPHFoam sphWalls fluid
+
+newMistake "$b2"; walls << 'EOF'
+pond { type circle; centre (0 0 0); radius 3; fluid inside; boundary mirror; }
+EOF
+badRun "sphWalls (2-D): circle radius 3 cuts the cloud" vhSPHFoam sphWalls "'pond'"
+
+newMistake "$b2"; walls << 'EOF'
+pond { type polygon; points ((-5 -5 0) (5 -5 0)); fluid inside; }
+EOF
+badRun "sphWalls (2-D): polygon with 2 points" vhSPHFoam sphWalls points
+
+newMistake "$b2"; walls << 'EOF'
+pond { type polygon; points ((-5 -5 0) (5 -5 0) (5 -5 0) (5 5 0) (-5 5 0)); fluid inside; }
+EOF
+badRun "sphWalls (2-D): polygon with a repeated point" vhSPHFoam sphWalls points
+
+
+#------------------------------------------------------------------------------
+# The cloud files 0/lagrangian/water/* (vhSPHFoam)
+
+newMistake "$b1"; rm "$cloud/positions"
+badRun "cloud: positions missing" vhSPHFoam "lagrangian/water" positions
+
+newMistake "$b1"; rm "$cloud/mass"
+badRun "cloud: mass missing" vhSPHFoam "lagrangian/water" mass
+
+newMistake "$b1"; rm "$cloud/rho" "$cloud/depth"
+badRun "cloud: rho and depth missing" vhSPHFoam "lagrangian/water" "rho|depth"
+
+newMistake "$b1"; sed -i 's/^400{/399{/' "$cloud/mass"
+badRun "cloud: mass of 399 values (count fixed)" vhSPHFoam "lagrangian/water" mass
+
+newMistake "$b1"; rm "$cloud/rho"; listOf 400 1 | sed '20d' | cloudFile depth scalarField
+badRun "cloud: depth list cut by one value (count 400 kept)" vhSPHFoam "lagrangian/water/depth" \
+    "[0-9]+ values|particles|cut short|shorter|count"
+
+newMistake "$b1"; p="$cloud/positions"; sed -i "$(particleLine "$p" 2)d; s/^400\$/399/" "$p"
+badRun "cloud: positions of 399 particles, other fields 400" vhSPHFoam "lagrangian/water" positions
+
+newMistake "$b1"; sed -i 's/^400$/401/' "$cloud/positions"
+badRun "cloud: positions count 401, list of 400" vhSPHFoam "lagrangian/water/positions" \
+    "particle|cut short|shorter|count"
+
+newMistake "$b1"; p="$cloud/positions"; head -c $(( $(stat -c %s "$p") / 2 )) "$p" > "$p.cut"; mv "$p.cut" "$p"
+badRun "cloud: positions cut short in the middle" vhSPHFoam "lagrangian/water/positions" \
+    "particle|cut short|shorter|count"
+
+newMistake "$b1"; p="$cloud/positions"; sed -i "$(particleLine "$p" 4)s/.*/(50 0 0) 1/" "$p"
+badRun "cloud: a particle at x = 50, outside the mesh" vhSPHFoam "lagrangian/water" positions
+
+newMistake "$b1"; p="$cloud/positions"; sed -i "$(particleLine "$p" 4)s/.*/(nan 0 0) 1/" "$p"
+badRun "cloud: NaN in positions" vhSPHFoam "lagrangian/water" positions
+
+newMistake "$b1"; rm "$cloud/rho"; listOf 400 1 | sed '20s/.*/nan/' | cloudFile depth scalarField
+badRun "cloud: NaN in depth" vhSPHFoam "lagrangian/water" depth
+
+newMistake "$b1"; sed -i 's/^400{\(.*\)}/400{-\1}/' "$cloud/mass"
+badRun "cloud: negative mass" vhSPHFoam "lagrangian/water" mass
+
+newMistake "$b1"; sed -i 's/^400{.*}/400{0}/' "$cloud/rho"
+badRun "cloud: rho 0" vhSPHFoam "lagrangian/water" rho
+
+newMistake "$b1"; sed -i 's/^400{.*}/399{(0 0 0)}/' "$cloud/U"
+badRun "cloud: U of 399 values" vhSPHFoam "lagrangian/water" "/U\b"
+
+newMistake "$b1"; sed -i 's/^400{.*}/400{0}/' "$cloud/U"
+badRun "cloud: U of scalars" vhSPHFoam "lagrangian/water" "/U\b"
+
+newMistake "$b1"; rm "$cloud/origId"
+printf '\n0\n(\n)\n' | cloudFile positions "Cloud<passiveParticle>"
+for f in mass rho depth; do echo "0()" | cloudFile $f scalarField; done
+echo "0()" | cloudFile U vectorField
+badRun "cloud: no particles" vhSPHFoam "lagrangian/water" "particles"
+
+newMistake "$b1"; sed -i 's/format *ascii;/format      binary;/' "$cloud/positions"
+badRun "cloud: positions header says binary" vhSPHFoam "lagrangian/water" positions
+
+newMistake "$b1"; sed -i '1,/^}/d' "$cloud/positions"
+badRun "cloud: positions without FoamFile header" vhSPHFoam "lagrangian/water" positions
+
+
+#------------------------------------------------------------------------------
+# system/sphSetParticlesDict (sphSetParticles; no cloud before: none may
+# appear)
+
+newMistake "$b1e"; setEntry "$setd" dx 0
+badRun "sphSetParticlesDict: dx 0" sphSetParticles sphSetParticlesDict dx
+
+newMistake "$b1e"; setEntry "$setd" dx -0.005
+badRun "sphSetParticlesDict: dx -0.005" sphSetParticles sphSetParticlesDict dx
+
+newMistake "$b1e"; rmEntry "$setd" dx
+badRun "sphSetParticlesDict: dx missing" sphSetParticles sphSetParticlesDict dx
+
+newMistake "$b1e"; setEntry "$setd" lattice triangular
+badRun "sphSetParticlesDict: lattice triangular (unknown)" sphSetParticles sphSetParticlesDict lattice
+
+newMistake "$b1e"; setEntry "$setd" lattice hexagonal
+badRun "sphSetParticlesDict: lattice hexagonal in 1-D" sphSetParticles sphSetParticlesDict lattice
+
+newMistake "$b1e"; rmEntry "$setd" lattice; setEntry "$setd" lattise square
+badRun "sphSetParticlesDict: lattise (misspelt)" sphSetParticles sphSetParticlesDict lattise
+
+newMistake "$b1e"; setEntry "$setd" massFrom volume
+badRun "sphSetParticlesDict: massFrom volume (unknown)" sphSetParticles sphSetParticlesDict massFrom
+
+newMistake "$b1e"; setEntry "$setd" wallClearance 20
+badRun "sphSetParticlesDict: wallClearance 20" sphSetParticles sphSetParticlesDict wallClearance
+
+newMistake "$b1e"; setEntry "$setd" origin 0
+badRun "sphSetParticlesDict: origin 0 (not a point)" sphSetParticles sphSetParticlesDict origin
+
+newMistake "$b1e"; setEntry "$setd" regions/dam/type rectangle
+badRun "sphSetParticlesDict: region type rectangle (unknown)" sphSetParticles sphSetParticlesDict type
+
+newMistake "$b1e"; rmEntry "$setd" regions/dam/depth
+badRun "sphSetParticlesDict: region without depth or rho" sphSetParticles sphSetParticlesDict "depth|rho"
+
+newMistake "$b1e"; setEntry "$setd" regions/dam/rho 1000
+badRun "sphSetParticlesDict: region with depth and rho" sphSetParticles sphSetParticlesDict "depth|rho"
+
+newMistake "$b1e"; setEntry "$setd" regions/dam/depth -1
+badRun "sphSetParticlesDict: region depth -1" sphSetParticles sphSetParticlesDict depth
+
+newMistake "$b1e"; rmEntry "$setd" regions/dam/depth; setEntry "$setd" regions/dam/dept 1
+badRun "sphSetParticlesDict: region dept (misspelt)" sphSetParticles sphSetParticlesDict dept
+
+newMistake "$b1e"; setEntry "$setd" regions/dam/max "(-1 0.05 0.05)"
+badRun "sphSetParticlesDict: box max < min" sphSetParticles sphSetParticlesDict "'max'.*-1\b"
+
+newMistake "$b1e"; setEntry "$setd" regions/dam/U 0
+badRun "sphSetParticlesDict: region U 0 (not a vector)" sphSetParticles sphSetParticlesDict "\bU\b"
+
+newMistake "$b1e"; setEntry "$setd" regions/dam "{ type circle; centre (1 0 0); radius 1; depth 1; }"
+badRun "sphSetParticlesDict: circle region in 1-D" sphSetParticles sphSetParticlesDict circle
+
+newMistake "$b1e"; setEntry "$setd" regions/dam/min "(20 -0.05 -0.05)"; setEntry "$setd" regions/dam/max "(22 0.05 0.05)"
+badRun "sphSetParticlesDict: region outside the mesh" sphSetParticles sphSetParticlesDict dam
+
+newMistake "$b1e"; setEntry "$setd" regions/dam/min "(1 -0.05 -0.05)"; setEntry "$setd" regions/dam/max "(1.001 0.05 0.05)"
+badRun "sphSetParticlesDict: region holding no lattice site" sphSetParticles sphSetParticlesDict "regions|dam"
+
+newMistake "$b1e"; rmEntry "$setd" regions
+badRun "sphSetParticlesDict: regions missing" sphSetParticles sphSetParticlesDict regions
+
+newMistake "$b1e"; setEntry "$setd" regions "{}"
+badRun "sphSetParticlesDict: regions empty" sphSetParticles sphSetParticlesDict regions
+
+newMistake "$b1e"; setEntry "$setd" regions "{ dam box; }"
+badRun "sphSetParticlesDict: region not a dictionary" sphSetParticles sphSetParticlesDict dam
+
+newMistake "$b1e"; rm "$setd"
+badRun "sphSetParticlesDict: file missing" sphSetParticles sphSetParticlesDict sphSetParticlesDict
+
+newMistake "$b2e"; setEntry "$setd" regions/column "{ type polygon; points ((0 0 0) (1 0 0)); depth 1; }"
+badRun "sphSetParticlesDict (2-D): polygon region with 2 points" sphSetParticles sphSetParticlesDict points
+
+newMistake "$b2e"; setEntry "$setd" regions/pond/innerRadius 6
+badRun "sphSetParticlesDict (2-D): annulus innerRadius > outerRadius" sphSetParticles sphSetParticlesDict "outerRadius|innerRadius"
+
+# With the base cloud in place: it must be left as it was (checksums)
+newMistake "$b1"; setEntry "$setd" regions/dam/max "(13 0.05 0.05)"
+badRun "sphSetParticlesDict: region partly outside the mesh, over an existing cloud" \
+    sphSetParticles sphSetParticlesDict dam
+
+newMistake "$b1"; setEntry "$setd" dx 0
+badRun "sphSetParticlesDict: dx 0, over an existing cloud" sphSetParticles sphSetParticlesDict dx
+
+# What sphSetParticles reads of the other files
+newMistake "$b1e"; setEntry "$props" nDimensions 2
+badRun "sphSetParticles, sphProperties: nDimensions 2 on the 1-D mesh" sphSetParticles sphProperties nDimensions
+
+newMistake "$b1e"; setEntry "$props" kernel cubicSplin
+badRun "sphSetParticles, sphProperties: kernel cubicSplin" sphSetParticles sphProperties "kernel.*cubicSplin|cubicSplin.*kernel"
+
+newMistake "$b1e"; setEntry "$props" hRatio 0
+badRun "sphSetParticles, sphProperties: hRatio 0" sphSetParticles sphProperties hRatio
+
+newMistake "$b1e"; setEntry "$props" equationOfState/rhoW -1000
+badRun "sphSetParticles, sphProperties: rhoW -1000" sphSetParticles sphProperties rhoW
+
+newMistake "$b1e"; walls << 'EOF'
+back { type plain; point (0 0 0); normal (1 0 0); }
+EOF
+badRun "sphSetParticles, sphWalls: type plain" sphSetParticles sphWalls plain
+
+
+#------------------------------------------------------------------------------
+
+info "$nMistakes mistakes tried, $nGood good runs"
+
+#------------------------------------------------------------------------------
