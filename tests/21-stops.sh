@@ -109,7 +109,11 @@ do
     kills=$((kills + 1))
     ls -d "$c"/vhSPH-writing-* > /dev/null 2>&1 && midWrite=$((midWrite + 1))
     checkComplete "$c" > "$c/log.check.$kills" || bad=$((bad + 1))
-    grep -q "Restart from the written state at time $before" "$c/log.kill.$((kills - 1))" || bad=$((bad + 1))
+    # the restart's time (OpenFOAM may print it with more digits than the
+    # directory name holds)
+    restartTime=$(sed -n 's/^Restart from the written state at time \([^ ]*\) .*/\1/p' "$c/log.kill.$((kills - 1))")
+    awk -v a="$restartTime" -v b="$before" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(a != "" && d <= 1e-6*(b > 0 ? b : 1)) }' \
+        || { echo "restart from '$restartTime', last complete '$before'"; bad=$((bad + 1)); }
 done
 if [ $bad -eq 0 ]
 then

@@ -25,6 +25,9 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
+#include "IFstream.H"
+#include "OSspecific.H"
+#include "sphDictionaryChecks.H"
 #include "Time.H"
 #include "fvMesh.H"
 #include "columnFvMesh.H"
@@ -44,6 +47,7 @@ int main(int argc, char *argv[])
     argList::noParallel();
 
     #include "setRootCase.H"
+    #include "checkControlDict.H"
     #include "createTime.H"
     #include "createMesh.H"
     #include "createFields.H"

@@ -44,6 +44,9 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
+#include "IFstream.H"
+#include "OSspecific.H"
+#include "sphDictionaryChecks.H"
 #include "Time.H"
 #include "fvMesh.H"
 #include "columnFvMesh.H"
@@ -138,7 +141,13 @@ region readRegion
         {
             if (!(r.bounds.max()[k] > r.bounds.min()[k]))
             {
-                sphDict::badValue(dict, "max", "greater than min in every direction of motion", "not");
+                OStringStream os;
+                os << r.bounds.max() << " with min " << r.bounds.min();
+                sphDict::badValue
+                (
+                    dict, "max",
+                    "greater than min in every direction of motion", os.str()
+                );
             }
         }
     }
@@ -217,6 +226,7 @@ int main(int argc, char *argv[])
     argList::noParallel();
 
     #include "setRootCase.H"
+    #include "checkControlDict.H"
     #include "createTime.H"
     #include "createMesh.H"
 
@@ -275,6 +285,17 @@ int main(int argc, char *argv[])
 
     const scalar clearance =
         sphDict::getInRangeOrDefault(setDict, "wallClearance", 0.5, 0, 10);
+
+    if (latticeType != particleLattice::type::square && dim != 2)
+    {
+        sphDict::badValue
+        (
+            setDict, "lattice",
+            "square in a " + Foam::name(dim) + "-D case (hexagonal and polar"
+            " are 2-D)",
+            latticeName
+        );
+    }
 
     const particleLattice lattice(dim, latticeType, dx, origin);
 
@@ -413,11 +434,13 @@ int main(int argc, char *argv[])
         cells[i] = mesh.findCell(cloud.position[i]);
         if (cells[i] < 0)
         {
-            FatalErrorInFunction
-                << "Region " << regions[owner[i]].name << " puts particle " << i
-                << " at " << cloud.position[i] << ", outside the background mesh"
-                << " (bounds " << mesh.bounds() << ")" << nl
-                << exit(FatalError);
+            FatalIOErrorInFunction(regionsDict.subDict(regions[owner[i]].name))
+                << "Region " << regions[owner[i]].name << " of "
+                << regionsDict.name() << " puts particle " << i
+                << " at " << cloud.position[i] << ", outside the background"
+                << " mesh (bounds " << mesh.bounds() << "): make the region"
+                << " smaller or the mesh (blockMeshDict) larger" << nl
+                << exit(FatalIOError);
         }
     }
 

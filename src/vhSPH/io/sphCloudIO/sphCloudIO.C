@@ -52,7 +52,29 @@ bool readOptionalField
         return false;
     }
 
-    IOField<Type> fld(io);
+    // OpenFOAM's own parse errors become one message naming the file
+    Field<Type> fld;
+    {
+        const bool prev = FatalIOError.throwExceptions(true);
+        const bool prevFatal = FatalError.throwExceptions(true);
+        try
+        {
+            IOField<Type> read(io);
+            fld.transfer(read);
+        }
+        catch (const Foam::error& err)
+        {
+            FatalIOError.throwExceptions(prev);
+            FatalError.throwExceptions(prevFatal);
+            FatalErrorInFunction
+                << "Cannot read the field " << file << " (cut short,"
+                << " malformed, of the wrong type, or its list shorter or"
+                << " longer than its count):" << nl << "    "
+                << err.message().c_str() << nl << exit(FatalError);
+        }
+        FatalIOError.throwExceptions(prev);
+        FatalError.throwExceptions(prevFatal);
+    }
     if (fld.size() != n)
     {
         FatalErrorInFunction
@@ -158,28 +180,47 @@ Foam::sphCloudIO::contents Foam::sphCloudIO::read
                 << exit(FatalIOError);
         }
         x.setSize(n);
-        is.readBegin("positions");
-        for (label i = 0; i < n; ++i)
+        label i = 0;
+        const bool prev = FatalIOError.throwExceptions(true);
+        const bool prevFatal = FatalError.throwExceptions(true);
+        try
         {
-            point p;
-            label celli;
-            is >> p >> celli;
-            if (!is.good() || !std::isfinite(mag(p)))
+            is.readBegin("positions");
+            for (; i < n; ++i)
             {
-                FatalIOErrorInFunction(is)
-                    << posFile << ": cannot read particle " << i << " of "
-                    << n << " (the file is cut short or malformed, or holds"
-                    << " a value that is not a number)" << nl
-                    << exit(FatalIOError);
+                point p;
+                label celli;
+                is >> p >> celli;
+                if (!is.good() || !std::isfinite(mag(p)))
+                {
+                    break;
+                }
+                x[i] = p;
             }
-            x[i] = p;
+            if (i == n)
+            {
+                is.readEnd("positions");
+            }
         }
-        is.readEnd("positions");
-        if (is.bad())
+        catch (const Foam::error& err)
         {
-            FatalIOErrorInFunction(is)
+            if (i == n) i = n + 1;  // the list did not end
+        }
+        FatalIOError.throwExceptions(prev);
+        FatalError.throwExceptions(prevFatal);
+        if (i < n)
+        {
+            FatalErrorInFunction
+                << posFile << ": cannot read particle " << i << " of " << n
+                << " (the file is cut short or malformed, or a value is not a"
+                << " number)" << nl << exit(FatalError);
+        }
+        if (i > n || is.bad())
+        {
+            FatalErrorInFunction
                 << posFile << ": the list of " << n << " particles does not"
-                << " end with ')'" << nl << exit(FatalIOError);
+                << " end with ')' after them (more particles than its count?)"
+                << nl << exit(FatalError);
         }
     }
 

@@ -202,12 +202,14 @@ void Foam::sphModel::buildLists()
     {
         if (periodic_.length[k] > 0 && periodic_.length[k] <= maxRadius)
         {
-            FatalErrorInFunction
-                << "Periodic length " << periodic_.length[k]
-                << " in direction " << label(k)
-                << " is not more than the largest kernel radius "
-                << maxRadius << " (2h(1 + margin)); make the periodic box"
-                << " longer" << exit(FatalError);
+            const dictionary& pd = dict_.subDict("periodic");
+            FatalIOErrorInFunction(pd)
+                << "Entry '" << word(k == 0 ? "x" : k == 1 ? "y" : "z")
+                << "' of periodic in " << dict_.name() << ": the periodic"
+                << " length " << periodic_.length[k] << " is not more than"
+                << " the largest kernel radius " << maxRadius
+                << " (2h(1 + neighbourMargin)); make the periodic box longer"
+                << nl << exit(FatalIOError);
         }
     }
 

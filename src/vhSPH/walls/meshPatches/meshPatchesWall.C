@@ -90,6 +90,14 @@ Foam::walls::meshPatches::meshPatches
         {
             continue;
         }
+        if (pp.type() == "empty" || pp.type() == "wedge" || pp.type() == "symmetry")
+        {
+            FatalIOErrorInFunction(dict)
+                << "Wall " << name << ": patch " << pp.name() << " is of type "
+                << pp.type() << " (a direction without motion, or a"
+                << " constraint), not a wall; name the wall patches in"
+                << " 'patches'" << nl << exit(FatalIOError);
+        }
         const vectorField nf(pp.faceNormals());
         const pointField cf(pp.faceCentres());
         const vector n0 = nf[0];
