@@ -470,3 +470,51 @@ TEST_CASE("results do not depend on the number of threads", "[threads]")
 
 
 // ************************************************************************* //
+
+
+TEST_CASE("the pair viscosity in the force loop equals the separate loop", "[viscosity]")
+{
+    testModel tm
+    (
+        swProps(2, " periodic { y (0 0.5); }"),
+        "back { type plane; point (0 0 0); normal (1 0 0); boundary mirror; }"
+    );
+    fillLattice(tm.cloud(), 2, labelVector(20, 20, 1), 0.025, 1000, 0.2);
+    randomVelocities(tm.cloud(), 2, 1.0, 5);
+    tm().initialise();
+    sphCloud& c = tm.cloud();
+
+    pairViscosity av;
+    av.alpha = 0.3;
+    av.beta = 0.5;
+    vectorField aFused(c.size());
+    scalarField rateFused(c.size());
+    const scalar pFused = tm().interactions().internalForces
+    (
+        c, tm().search(), tm().ghosts(), tm().contacts(), tm().correction(),
+        aFused, rateFused, av
+    );
+
+    vectorField aSplit(c.size());
+    scalarField rateSplit(c.size());
+    tm().interactions().internalForces
+    (
+        c, tm().search(), tm().ghosts(), tm().contacts(), tm().correction(),
+        aSplit, rateSplit
+    );
+    const scalar pSplit = tm().interactions().artificialViscosity
+    (
+        c, tm().search(), tm().ghosts(), av.alpha, av.beta, c.velocity, aSplit
+    );
+
+    scalar worst = 0, scale = 0;
+    forAll(aFused, i)
+    {
+        worst = max(worst, mag(aFused[i] - aSplit[i]));
+        scale = max(scale, mag(aSplit[i]));
+    }
+    INFO("fused " << pFused << " split " << pSplit);
+    CHECK(pSplit > 0);
+    CHECK(mag(pFused - pSplit) < 1e-12*pSplit);
+    CHECK(worst < 1e-12*scale);
+}

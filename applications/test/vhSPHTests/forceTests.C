@@ -224,7 +224,9 @@ TEST_CASE("neighbour lists equal brute force for varying radii, periodic images 
                     for (label k = 0; k < nn; ++k) found[i].insert(nb[k]);
                 }
             );
-            label mismatches = 0, pairs = 0, imagePairs = 0;
+            // Every pair within max(R_I, R_J) is listed; a pair may be listed
+            // that lies beyond by less than the single-precision allowance
+            label mismatches = 0, pairs = 0, imagePairs = 0, extra = 0;
             for (label i = 0; i < n; ++i)
             {
                 for (label j = 0; j < n; ++j)
@@ -242,7 +244,13 @@ TEST_CASE("neighbour lists equal brute force for varying radii, periodic images 
                             if (k) ++imagePairs;
                         }
                         const label entry = j | (k << neighbourSearch::imageShift);
-                        if (expected != found[i].found(entry)) ++mismatches;
+                        const bool listed = found[i].found(entry);
+                        if (expected && !listed) ++mismatches;
+                        if (!expected && listed)
+                        {
+                            ++extra;
+                            if (magSqr(d) >= 1.00002*Rmax*Rmax) ++mismatches;
+                        }
                     }
                 }
             }
@@ -251,7 +259,8 @@ TEST_CASE("neighbour lists equal brute force for varying radii, periodic images 
             CHECK(pairs > n);
             if (setup != "free") CHECK(imagePairs > 0);
             CHECK(mismatches == 0);
-            CHECK(search.nPairs() == pairs);
+            CHECK(search.nPairs() == pairs + extra);
+            CHECK(extra < 1e-3*pairs);
         }
     }
 }

@@ -9,7 +9,9 @@
 #include "uniformDimensionedFields.H"
 #include "OSspecific.H"
 #include "IFstream.H"
+#include "Random.H"
 #include <cstdio>
+#include <chrono>
 #include <cstdlib>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -78,6 +80,7 @@ Foam::sphCase::sphCase(Time& runTime, const fvMesh& mesh)
     wallCrossing_(checkAction::fatal),
     outsideMesh_(checkAction::fatal),
     minDeltaTRatio_(1e-4),
+    cellTree_(),
     written_(),
     wallCrossings_(0),
     maxBehindWall_(0),
@@ -195,6 +198,8 @@ void Foam::sphCase::start()
         wallCrossings_ = state.getOrDefault<label>("wallCrossings", 0);
         runTime_.setTime(t, index);
         model.restart();
+        model.setLastDeltaT(lastDeltaT_);
+        model.setStepIndex(index);
         model.setDissipated
         (
             state.getOrDefault<scalar>("dissipatedEnergy", 0),
@@ -310,13 +315,37 @@ void Foam::sphCase::checkInitialCloud() const
 Foam::labelList Foam::sphCase::findCells() const
 {
     const vectorField& x = model_->cloud().position;
-    labelList cells(x.size(), -1);
+    const label n = x.size();
+    labelList cells(n, -1);
     const boundBox& bb = mesh_.bounds();
-    forAll(x, i)
+
+    // A tree of the cells once, then the look-ups in parallel; face planes
+    // are exact for the convex cells of a background mesh and much cheaper
+    // than the tet decomposition
+    if (!cellTree_.valid())
+    {
+        treeBoundBox overallBb(mesh_.points());
+        Random rndGen(261782);
+        overallBb = overallBb.extend(rndGen, 1e-4);
+        overallBb.min() -= point::uniform(ROOTVSMALL);
+        overallBb.max() += point::uniform(ROOTVSMALL);
+        cellTree_.reset
+        (
+            new indexedOctree<treeDataCell>
+            (
+                treeDataCell(false, mesh_, polyMesh::FACE_PLANES),
+                overallBb, 8, 10, 5.0
+            )
+        );
+    }
+    const indexedOctree<treeDataCell>& tree = *cellTree_;
+
+    #pragma omp parallel for schedule(dynamic, 1024)
+    for (label i = 0; i < n; ++i)
     {
         if (bb.contains(x[i]))
         {
-            cells[i] = mesh_.findCell(x[i]);
+            cells[i] = tree.findInside(x[i]);
         }
     }
     return cells;
@@ -410,25 +439,35 @@ void Foam::sphCase::fault(const checkAction action, const string& message)
 
     if (backup_.valid)
     {
-        // Write the state of the step before the fault
+        // Write the state of the step before the fault: its positions and
+        // velocities, with the densities and forces solved for them
         sphCloud& cloud = model_->cloud();
         cloud.position = backup_.position;
         cloud.velocity = backup_.velocity;
-        cloud.acceleration = backup_.acceleration;
-        cloud.density = backup_.density;
-        cloud.densityRate = backup_.densityRate;
-        cloud.smoothingLength = backup_.smoothingLength;
-        model_->setDissipated(backup_.dissipated, 0);
-        model_->eos().correct
-        (
-            cloud.density, cloud.pressure, cloud.soundSpeed,
-            cloud.internalEnergy
-        );
-        runTime_.setTime(backup_.time, backup_.timeIndex);
-        lastDeltaT_ = backup_.deltaT;
-        writeCloud();
-        Info<< "Wrote the state before the fault at time "
-            << runTime_.timeName() << endl;
+        forAll(cloud.density, i)
+        {
+            if (!(cloud.density[i] > 0) || !std::isfinite(cloud.density[i]))
+            {
+                cloud.density[i] = model_->eos().referenceDensity();
+            }
+        }
+        const bool prevFatal = FatalError.throwExceptions(true);
+        try
+        {
+            model_->initialise();
+            model_->setDissipated(backup_.dissipated, 0);
+            runTime_.setTime(backup_.time, backup_.timeIndex);
+            lastDeltaT_ = backup_.deltaT;
+            writeCloud();
+            Info<< "Wrote the state before the fault at time "
+                << runTime_.timeName() << endl;
+        }
+        catch (const Foam::error& err)
+        {
+            Info<< "Could not write the state before the fault: "
+                << err.message().c_str() << endl;
+        }
+        FatalError.throwExceptions(prevFatal);
     }
 
     FatalErrorInFunction
@@ -444,10 +483,6 @@ void Foam::sphCase::saveBackup()
     const sphCloud& cloud = model_->cloud();
     backup_.position = cloud.position;
     backup_.velocity = cloud.velocity;
-    backup_.acceleration = cloud.acceleration;
-    backup_.density = cloud.density;
-    backup_.densityRate = cloud.densityRate;
-    backup_.smoothingLength = cloud.smoothingLength;
     backup_.time = runTime_.value();
     backup_.timeIndex = runTime_.timeIndex();
     backup_.deltaT = lastDeltaT_;
@@ -483,6 +518,7 @@ void Foam::sphCase::writeCloud()
     io_.writeField("mass", cloud.mass);
     io_.writeField("rho", cloud.density);
     io_.writeField("densityRate", cloud.densityRate);
+    io_.writeField("densityRateOld", cloud.densityRateOld);
     io_.writeField("p", cloud.pressure);
     io_.writeField("smoothingLength", cloud.smoothingLength);
     io_.writeField("wallCorrection", cloud.wallGamma);
@@ -679,8 +715,31 @@ void Foam::sphCase::write()
      >= runTime_.endTime().value() - 0.5*runTime_.deltaTValue();
     if (runTime_.writeTime() || atEnd)
     {
+        const auto t0 = std::chrono::steady_clock::now();
         writeCloud();
+        const scalar output =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         printTotals(model_->computeTotals());
+
+        // Where the time went since the last write
+        sphModel::phaseTimes& pt = model_->times();
+        if (pt.steps)
+        {
+            const scalar total =
+                pt.search + pt.density + pt.forces + pt.integration + output;
+            Info<< "Timing of " << pt.steps << " steps since the last write"
+                << " (wall-clock s per step): search " << pt.search/pt.steps
+                << ", density " << pt.density/pt.steps
+                << ", forces " << pt.forces/pt.steps
+                << ", integration " << pt.integration/pt.steps
+                << ", output " << output/pt.steps
+                << "; total " << total/pt.steps
+                << "; particle-steps/s " << pt.particleSteps/max(total, VSMALL)
+                << "; Newton-Raphson corrections per particle-step "
+                << scalar(pt.iterations)/max(pt.particleSteps, label(1))
+                << nl << endl;
+        }
+        pt.reset();
     }
 }
 

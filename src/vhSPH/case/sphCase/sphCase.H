@@ -47,6 +47,8 @@ SourceFiles
 #include "IOdictionary.H"
 #include "clockTime.H"
 #include "sphModelObject.H"
+#include "indexedOctree.H"
+#include "treeDataCell.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -109,6 +111,10 @@ private:
         checkAction outsideMesh_;
         scalar minDeltaTRatio_;
 
+        //- Cells of the background mesh, for locating particles (face-plane
+        //- inside tests: exact for convex cells, cheap)
+        mutable autoPtr<indexedOctree<treeDataCell>> cellTree_;
+
         //- Time directories written by this run (for purgeWrite)
         DynamicList<word> written_;
 
@@ -121,11 +127,11 @@ private:
         //- Totals at the start
         sphModel::totals initialTotals_;
 
-        //- The state of the previous step, written when a check fails
+        //- The positions and velocities of the previous step; a check that
+        //- fails writes that state (its densities and forces solved again)
         struct stateBackup
         {
-            vectorField position, velocity, acceleration;
-            scalarField density, densityRate, smoothingLength;
+            vectorField position, velocity;
             scalar time = 0;
             label timeIndex = 0;
             scalar deltaT = 0;

@@ -35,6 +35,7 @@ void Foam::sphCloud::setSize(const label n)
     smoothingLength.setSize(n, Zero);
     hConstant.setSize(n, Zero);
     densityRate.setSize(n, Zero);
+    densityRateOld.setSize(n, Zero);
     pressure.setSize(n, Zero);
     soundSpeed.setSize(n, Zero);
     internalEnergy.setSize(n, Zero);
@@ -57,6 +58,7 @@ void Foam::sphCloud::reorder(const labelUList& order)
     reorderField(smoothingLength, order);
     reorderField(hConstant, order);
     reorderField(densityRate, order);
+    reorderField(densityRateOld, order);
     reorderField(pressure, order);
     reorderField(soundSpeed, order);
     reorderField(internalEnergy, order);

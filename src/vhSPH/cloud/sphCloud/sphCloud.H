@@ -14,7 +14,8 @@ Description
       - position x, velocity v (at the step, v^n), acceleration a^n
       - mass m, density rho (2-D mass per area for shallow water, eq. 63)
       - smoothing length h and the constant rho h^d = hConstant (eq. 8)
-      - densityRate (eq. 25), for the first guess (57) of the next step
+      - densityRate (eq. 25), and that of the step before, for the first
+        guess (57) of the next step
       - pressure p, sound speed c, internal energy per unit mass pi
       - beta (eq. 24), wall correction Gamma (eq. 5)
       - nNeighbours (within 2h), densityIterations, id (origId), origProcId
@@ -56,6 +57,7 @@ public:
         scalarField smoothingLength;
         scalarField hConstant;
         scalarField densityRate;
+        scalarField densityRateOld;
 
         scalarField pressure;
         scalarField soundSpeed;
@@ -90,7 +92,7 @@ public:
         //- Bytes held per particle by the fields
         static constexpr size_t bytesPerParticle()
         {
-            return 3*sizeof(vector) + 10*sizeof(scalar) + 4*sizeof(label);
+            return 3*sizeof(vector) + 11*sizeof(scalar) + 4*sizeof(label);
         }
 };
 

@@ -88,6 +88,15 @@ public:
             );
         }
 
+        //- Evaluated in the loop of the internal forces
+        virtual pairViscosity pairViscosityCoeffs() const
+        {
+            pairViscosity c;
+            c.alpha = alpha_;
+            c.beta = beta_;
+            return c;
+        }
+
         virtual string description() const
         {
             return "artificialViscosity, alpha = " + Foam::name(alpha_)

@@ -99,6 +99,13 @@ public:
             vectorField& accel
         ) const = 0;
 
+        //- The pair viscosity to evaluate with the internal forces, in
+        //- their loop (none by default: then addAcceleration is called)
+        virtual pairViscosity pairViscosityCoeffs() const
+        {
+            return pairViscosity();
+        }
+
         //- Largest stable time step for the smallest smoothing length
         //- (explicit viscous limit); GREAT when there is none
         virtual scalar maxDeltaT(const scalar hMin) const

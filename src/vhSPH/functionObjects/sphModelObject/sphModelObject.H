@@ -16,8 +16,8 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef vhSPH_sphModelObject.C
-#define vhSPH_sphModelObject.C
+#ifndef vhSPH_sphModelObject_H
+#define vhSPH_sphModelObject_H
 
 #include "regIOobject.H"
 #include "Time.H"

@@ -59,6 +59,20 @@ struct densityControls
 };
 
 
+//- Coefficients of Monaghan's pair viscosity, when it is evaluated in the
+//- loop of the internal forces (alpha = beta = 0: none)
+struct pairViscosity
+{
+    scalar alpha = 0;
+    scalar beta = 0;
+
+    bool active() const
+    {
+        return alpha > 0 || beta > 0;
+    }
+};
+
+
 //- What one density solution did
 struct densityStatistics
 {
@@ -126,9 +140,11 @@ public:
         ) const = 0;
 
         //- Acceleration from the internal and wall forces, -T_I/m_I
-        //- (eqs. 41-42), set into accel; density rate (25) into rhoDot.
-        //- Needs pressure and beta in the cloud.
-        virtual void internalForces
+        //- (eqs. 41-42), set into accel; density rate (25) into rhoDot,
+        //- both with the cloud's velocity.  Needs pressure and beta in the
+        //- cloud.  With an active pair viscosity its acceleration is added
+        //- in the same loop, and its dissipation rate returned (else 0).
+        virtual scalar internalForces
         (
             const sphCloud& cloud,
             const neighbourSearch& neighbours,
@@ -136,7 +152,8 @@ public:
             const wallContacts& contacts,
             const wallCorrection& correction,
             vectorField& accel,
-            scalarField& rhoDot
+            scalarField& rhoDot,
+            const pairViscosity& viscosity = pairViscosity()
         ) const = 0;
 
         //- Add -T_vis/m of a Newtonian fluid of kinematic viscosity nu,

@@ -207,7 +207,7 @@ public:
             const scalarField& searchRadius
         ) const;
 
-        virtual void internalForces
+        virtual scalar internalForces
         (
             const sphCloud& cloud,
             const neighbourSearch& neighbours,
@@ -215,7 +215,8 @@ public:
             const wallContacts& contacts,
             const wallCorrection& correction,
             vectorField& accel,
-            scalarField& rhoDot
+            scalarField& rhoDot,
+            const pairViscosity& viscosity
         ) const;
 
         virtual scalar newtonianViscosity
@@ -281,6 +282,9 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
     const scalar tol = controls.tolerance;
     const label maxIter = controls.maxIterations;
 
+    // A Newton correction below this is taken without checking its residual
+    const scalar acceptStep = 0.1*std::sqrt(tol);
+
     neighbours.forAllParticles
     (
         [&](const label i, const label* nbrs, const label nNbrs)
@@ -301,9 +305,11 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
                 const scalar invH = 1/hi;
                 const scalar support2 = 4*hi*hi;
 
-                // Sum of m W and of -m r dW/dr (eqs. 6, 21), self included
+                // Sums of m f, m r f' and m r ((d+1) f' + q f'') for S, alpha
+                // and d alpha/dh (eqs. 6, 21), self included
                 scalar sumF = m[i]*f0;
                 scalar sumRdF = 0;
+                scalar sumD2 = 0;
                 count = 0;
                 for (label k = 0; k < nNbrs; ++k)
                 {
@@ -314,10 +320,13 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
                     if (r2 < support2)
                     {
                         const scalar r = std::sqrt(r2);
+                        const scalar q = r*invH;
                         scalar f, df;
-                        Shape::fdf(r*invH, f, df);
+                        Shape::fdf(q, f, df);
+                        const scalar mr = m[p]*r;
                         sumF += m[p]*f;
-                        sumRdF += m[p]*r*df;
+                        sumRdF += mr*df;
+                        sumD2 += mr*((Dim + 1)*df + q*Shape::d2f(q));
                         ++count;
                     }
                 }
@@ -348,12 +357,31 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
                 scalar rhoNew = rhoi - R/dRdrho;
 
                 // Safeguard: at most a factor of 2 per iteration
-                if (!(rhoNew > 0.5*rhoi)) rhoNew = 0.5*rhoi;
-                if (!(rhoNew < 2*rhoi)) rhoNew = 2*rhoi;
+                bool guarded = false;
+                if (!(rhoNew > 0.5*rhoi)) { rhoNew = 0.5*rhoi; guarded = true; }
+                if (!(rhoNew < 2*rhoi)) { rhoNew = 2*rhoi; guarded = true; }
+
+                const scalar step = mag(rhoNew - rhoi)/rhoi;
+                const scalar hNew = smoothingLength(C[i], rhoNew);
+                ++iter;
+
+                if (!guarded && step <= acceptStep)
+                {
+                    // A correction this small leaves, Newton-Raphson being
+                    // quadratic, a residual below tol/100: take it without
+                    // another sweep, with alpha advanced to the new h to
+                    // second order and Gamma evaluated there
+                    const scalar dAlphadh = sigmaHd*invH*invH*sumD2;
+                    alpha += dAlphadh*(hNew - hi);
+                    rhoi = rhoNew;
+                    hi = hNew;
+                    contacts.gamma(correction, i, 1/hi, Gamma, hdGammadh);
+                    residual[i] = 0.01*tol*sqr(step/acceptStep);
+                    break;
+                }
 
                 rhoi = rhoNew;
-                hi = smoothingLength(C[i], rhoi);
-                ++iter;
+                hi = hNew;
             }
 
             rho[i] = rhoi;
@@ -406,7 +434,7 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
 
 
 template<class Shape>
-void Foam::sphInteractionsImpl<Shape>::internalForces
+Foam::scalar Foam::sphInteractionsImpl<Shape>::internalForces
 (
     const sphCloud& cloud,
     const neighbourSearch& neighbours,
@@ -414,9 +442,15 @@ void Foam::sphInteractionsImpl<Shape>::internalForces
     const wallContacts& contacts,
     const wallCorrection& correction,
     vectorField& accel,
-    scalarField& rhoDot
+    scalarField& rhoDot,
+    const pairViscosity& viscosity
 ) const
 {
+    const bool av = viscosity.active();
+    const scalar avAlpha = viscosity.alpha;
+    const scalar avBeta = viscosity.beta;
+    const scalarField& c = cloud.soundSpeed;
+    scalarField power(av ? cloud.size() : 0, Zero);
     const label n = cloud.size();
     const vectorField& x = cloud.position;
     const vectorField& v = cloud.velocity;
@@ -477,6 +511,7 @@ void Foam::sphInteractionsImpl<Shape>::internalForces
             const scalar support2i = 4*h[i]*h[i];
 
             vector a(Zero);
+            vector aVisc(Zero);
             scalar divergence = 0;
 
             for (label k = 0; k < nNbrs; ++k)
@@ -486,24 +521,45 @@ void Foam::sphInteractionsImpl<Shape>::internalForces
                 const label j = neighbour(nbrs[k], xi, x, ghosts, images, d, g);
                 const scalar r2 = magSqr(d);
                 const scalar support2j = 4*h[j]*h[j];
-                if (r2 >= support2i && (g >= 0 || r2 >= support2j))
+                const bool inJ = r2 < support2j;
+                if (r2 >= support2i && (g >= 0 || !inJ) && !(av && inJ))
                 {
                     continue;
                 }
                 const scalar r = std::sqrt(r2);
                 const scalar wij = r2 < support2i ? K::dWdrOverR(r, invHi) : 0;
+                const scalar wjiKernel = inJ ? K::dWdrOverR(r, invH[j]) : 0;
 
                 // eq. (41): -T_I/m_I = sum_J m_J (Q_J w_JI + Q_I w_IJ) d;
                 // a ghost's density is its parent's, so only Q_I w_Ig here
                 // and the rest comes through the ghosts of I
-                const scalar wji =
-                    (g < 0 && r2 < support2j) ? K::dWdrOverR(r, invH[j]) : 0;
+                const scalar wji = g < 0 ? wjiKernel : 0;
                 a += (m[j]*(Q[j]*wji + Qi*wij))*d;
 
                 // eq. (25): sum_J m_J grad W_I(x_J) . (v_J - v_I)
-                divergence +=
-                    m[j]*wij
-                   *(d & (neighbourVelocity(nbrs[k], j, g, v, ghosts, images) - vi));
+                const vector vij =
+                    neighbourVelocity(nbrs[k], j, g, v, ghosts, images) - vi;
+                divergence += m[j]*wij*(d & vij);
+
+                // Monaghan's viscosity: v_IJ . x_IJ = (v_J - v_I) . d
+                if (av)
+                {
+                    const scalar vx = vij & d;
+                    if (vx < 0)
+                    {
+                        const scalar hBar = 0.5*(h[i] + h[j]);
+                        const scalar mu = hBar*vx/(r2 + 0.01*hBar*hBar);
+                        const scalar Pi =
+                            (-avAlpha*0.5*(c[i] + c[j])*mu + avBeta*mu*mu)
+                           /(0.5*(rho[i] + rho[j]));
+                        aVisc += (m[j]*Pi*0.5*(wij + wjiKernel))*d;
+                    }
+                }
+            }
+            if (av)
+            {
+                a += aVisc;
+                power[i] = -m[i]*(vi & aVisc);
             }
 
             // Wall contact force (42): +Q_I rho_I grad Gamma, along n
@@ -516,6 +572,13 @@ void Foam::sphInteractionsImpl<Shape>::internalForces
     );
 
     transferGhostForces(ghosts, ghostForce, accel, 1);
+
+    scalar sum = 0;
+    forAll(power, i)
+    {
+        sum += power[i];
+    }
+    return sum;
 }
 
 

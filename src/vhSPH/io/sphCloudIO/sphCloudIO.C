@@ -292,6 +292,15 @@ Foam::sphCloudIO::contents Foam::sphCloudIO::read
         readOptionalField(mesh_, timeName, cloudName_, "smoothingLength", n, h);
     if (hasA && hasRate && hasH)
     {
+        scalarField rhoDotOld;
+        if (readOptionalField(mesh_, timeName, cloudName_, "densityRateOld", n, rhoDotOld))
+        {
+            cloud.densityRateOld.transfer(rhoDotOld);
+        }
+        else
+        {
+            cloud.densityRateOld = rhoDot;
+        }
         cloud.acceleration.transfer(a);
         cloud.densityRate.transfer(rhoDot);
         cloud.smoothingLength.transfer(h);

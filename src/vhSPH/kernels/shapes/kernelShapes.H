@@ -23,6 +23,8 @@ Description
       - cubicSpline  the M4 B-spline (Monaghan and Lattanzio 1985)
       - wendlandC2   Wendland (1995) C2; in 1-D the psi_{3,1} function
       - wendlandC4   Wendland C4; in 1-D the psi_{4,2} function
+    and f''(q), for the h-derivative of alpha (eq. 21) in the density
+    iterations.
     The 1-D Wendland functions differ from the 2-D/3-D ones: the 2-D/3-D
     functions are not positive definite in 1-D.
 
@@ -65,68 +67,51 @@ struct cubicSpline
           : 1.0/constant::mathematical::pi;
     }
 
+    // Branch-free, as f = (2 - q)+^3/4 - (1 - q)+^3 (x+ = max(x, 0)), so
+    // that the pair loops do not mispredict where q crosses 1
+
     static inline scalar f(const scalar q)
     {
-        if (q < 1)
-        {
-            return 1 - q*q*(1.5 - 0.75*q);
-        }
-        else if (q < 2)
-        {
-            const scalar u = 2 - q;
-            return 0.25*u*u*u;
-        }
-        return 0;
+        const scalar a = q < 2 ? 2 - q : 0;
+        const scalar b = q < 1 ? 1 - q : 0;
+        return 0.25*a*a*a - b*b*b;
     }
 
     static inline scalar df(const scalar q)
     {
-        if (q < 1)
-        {
-            return q*(-3 + 2.25*q);
-        }
-        else if (q < 2)
-        {
-            const scalar u = 2 - q;
-            return -0.75*u*u;
-        }
-        return 0;
+        const scalar a = q < 2 ? 2 - q : 0;
+        const scalar b = q < 1 ? 1 - q : 0;
+        return -0.75*a*a + 3*b*b;
     }
 
-    //- f'(q)/q, finite at q = 0
+    //- f'(q)/q, finite at q = 0: -3 + 2.25 q for q < 1
     static inline scalar dfOverQ(const scalar q)
     {
         if (q < 1)
         {
             return -3 + 2.25*q;
         }
-        else if (q < 2)
-        {
-            const scalar u = 2 - q;
-            return -0.75*u*u/q;
-        }
-        return 0;
+        const scalar a = q < 2 ? 2 - q : 0;
+        return -0.75*a*a/q;
     }
 
-    //- f and f' together (one branch)
+    //- f''(q)
+    static inline scalar d2f(const scalar q)
+    {
+        const scalar a = q < 2 ? 2 - q : 0;
+        const scalar b = q < 1 ? 1 - q : 0;
+        return 1.5*a - 6*b;
+    }
+
+    //- f and f' together
     static inline void fdf(const scalar q, scalar& fq, scalar& dfq)
     {
-        if (q < 1)
-        {
-            fq = 1 - q*q*(1.5 - 0.75*q);
-            dfq = q*(-3 + 2.25*q);
-        }
-        else if (q < 2)
-        {
-            const scalar u = 2 - q;
-            fq = 0.25*u*u*u;
-            dfq = -0.75*u*u;
-        }
-        else
-        {
-            fq = 0;
-            dfq = 0;
-        }
+        const scalar a = q < 2 ? 2 - q : 0;
+        const scalar b = q < 1 ? 1 - q : 0;
+        const scalar a2 = a*a;
+        const scalar b2 = b*b;
+        fq = 0.25*a2*a - b2*b;
+        dfq = -0.75*a2 + 3*b2;
     }
 };
 
@@ -174,6 +159,17 @@ struct wendlandC2
     static inline scalar df(const scalar q)
     {
         return q*dfOverQ(q);
+    }
+
+    static inline scalar d2f(const scalar q)
+    {
+        if (q >= 2) return 0;
+        const scalar u = 1 - 0.5*q;
+        if (Dim == 1)
+        {
+            return u*(4.5*q - 3);
+        }
+        return u*u*(10*q - 5);
     }
 
     static inline void fdf(const scalar q, scalar& fq, scalar& dfq)
@@ -246,6 +242,18 @@ struct wendlandC4
     static inline scalar df(const scalar q)
     {
         return q*dfOverQ(q);
+    }
+
+    static inline scalar d2f(const scalar q)
+    {
+        if (q >= 2) return 0;
+        const scalar u = 1 - 0.5*q;
+        const scalar u2 = u*u;
+        if (Dim == 1)
+        {
+            return -3.5*u2*u*(1 + q*(1.5 - 6*q));
+        }
+        return -(14.0/3.0)*u2*u2*(1 + q*(2 - 8.75*q));
     }
 
     static inline void fdf(const scalar q, scalar& fq, scalar& dfq)

@@ -8,6 +8,9 @@
 #include "sphDictionaryChecks.H"
 #include "Pair.H"
 #include <Eigen/Core>
+#include <chrono>
+#include <algorithm>
+#include <cstdint>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -21,6 +24,15 @@ namespace Foam
 
 namespace
 {
+
+//- Wall-clock seconds
+inline double wallClock()
+{
+    return std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now().time_since_epoch()
+    ).count();
+}
 
 //- The components of a vectorField as one contiguous array
 Eigen::Map<Eigen::ArrayXd> asArray(Foam::vectorField& v)
@@ -139,6 +151,12 @@ Foam::sphModel::sphModel
     searchRadius_(),
     dissipated_(0),
     dissipationRate_(0),
+    lastDeltaT_(0),
+    stepIndex_(0),
+    reorderInterval_
+    (
+        sphDict::getLabelInRangeOrDefault(dict, "reorderInterval", 10, 0, labelMax)
+    ),
     stats_()
 {
     sphDict::checkKeywords
@@ -148,7 +166,7 @@ Foam::sphModel::sphModel
             "cloudName", "nDimensions", "kernel", "wallCorrection",
             "smoothingLength", "hRatio", "density", "neighbourMargin",
             "equationOfState", "dissipation", "periodic", "checks",
-            "wallBarrier"
+            "wallBarrier", "reorderInterval"
         }
     );
 
@@ -184,9 +202,67 @@ Foam::sphModel::sphModel
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+void Foam::sphModel::reorderParticles()
+{
+    const label n = cloud_.size();
+    // Now and then, store the particles along a Morton (Z-order) curve, so
+    // that neighbours are near in memory.  Results do not depend on it: the
+    // tree and the order of every sum over neighbours follow from positions
+    // and ids alone.
+    if (reorderInterval_ > 0 && stepIndex_ % reorderInterval_ == 0 && n > 1)
+    {
+        const boundBox bb(cloud_.position);
+        const vector span = max(bb.span(), vector::uniform(VSMALL));
+        List<std::pair<uint64_t, label>> keys(n);
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
+        {
+            uint64_t key = 0;
+            uint64_t c[3];
+            for (direction k = 0; k < 3; ++k)
+            {
+                const scalar s = (cloud_.position[i][k] - bb.min()[k])/span[k];
+                c[k] = uint64_t(min(max(s, scalar(0)), scalar(1))*2097151.0);
+            }
+            for (int b = 20; b >= 0; --b)
+            {
+                for (label k = 0; k < dim_; ++k)
+                {
+                    key = (key << 1) | ((c[k] >> b) & 1);
+                }
+            }
+            keys[i] = std::make_pair(key, i);
+        }
+        auto less = [&](const std::pair<uint64_t, label>& a, const std::pair<uint64_t, label>& b)
+        {
+            return a.first < b.first
+                || (a.first == b.first && cloud_.id[a.second] < cloud_.id[b.second]);
+        };
+        // in two halves in parallel, then merged
+        const label mid = n/2;
+        #pragma omp parallel sections
+        {
+            #pragma omp section
+            std::sort(keys.begin(), keys.begin() + mid, less);
+            #pragma omp section
+            std::sort(keys.begin() + mid, keys.end(), less);
+        }
+        std::inplace_merge(keys.begin(), keys.begin() + mid, keys.end(), less);
+        labelList order(n);
+        for (label i = 0; i < n; ++i)
+        {
+            order[i] = keys[i].second;
+        }
+        cloud_.reorder(order);
+    }
+
+}
+
+
 void Foam::sphModel::buildLists()
 {
     const label n = cloud_.size();
+
     searchRadius_.setSize(n);
     const scalar factor =
         kernel_->supportRadius()
@@ -277,16 +353,21 @@ void Foam::sphModel::solveDensity()
 
 void Foam::sphModel::computeAccelerations(const vectorField& U)
 {
-    interactions_->internalForces
+    // A pair viscosity goes in the loop of the internal forces
+    const pairViscosity pairVisc = dissipation_->pairViscosityCoeffs();
+    const scalar pairPower = interactions_->internalForces
     (
         cloud_, search_, ghosts_, contacts_, *wallCorrection_,
-        cloud_.acceleration, cloud_.densityRate
+        cloud_.acceleration, cloud_.densityRate, pairVisc
     );
 
-    dissipationRate_ = dissipation_->addAcceleration
-    (
-        *interactions_, cloud_, search_, ghosts_, U, cloud_.acceleration
-    );
+    dissipationRate_ =
+        pairVisc.active()
+      ? pairPower
+      : dissipation_->addAcceleration
+        (
+            *interactions_, cloud_, search_, ghosts_, U, cloud_.acceleration
+        );
 
     addBarrier(cloud_.acceleration);
 
@@ -304,19 +385,21 @@ void Foam::sphModel::computeAccelerations(const vectorField& U)
 void Foam::sphModel::collectStatistics()
 {
     const label n = cloud_.size();
-    stats_.minNeighbours = n ? labelMax : 0;
-    stats_.maxNeighbours = 0;
-    scalar sumNbrs = 0, sumIter = 0;
+    label minN = n ? labelMax : 0, maxN = 0;
+    label sumNbrs = 0, sumIter = 0;
+    #pragma omp parallel for schedule(static) reduction(min:minN) reduction(max:maxN) reduction(+:sumNbrs, sumIter)
     for (label i = 0; i < n; ++i)
     {
         const label nn = cloud_.nNeighbours[i];
-        stats_.minNeighbours = min(stats_.minNeighbours, nn);
-        stats_.maxNeighbours = max(stats_.maxNeighbours, nn);
+        minN = min(minN, nn);
+        maxN = max(maxN, nn);
         sumNbrs += nn;
         sumIter += cloud_.densityIterations[i];
     }
-    stats_.meanNeighbours = n ? sumNbrs/n : 0;
-    stats_.meanIterations = n ? sumIter/n : 0;
+    stats_.minNeighbours = minN;
+    stats_.maxNeighbours = maxN;
+    stats_.meanNeighbours = n ? scalar(sumNbrs)/n : 0;
+    stats_.meanIterations = n ? scalar(sumIter)/n : 0;
     stats_.behindWall = walls_.behind(contacts_, cloud_.position);
 }
 
@@ -386,9 +469,9 @@ void Foam::sphModel::initialise()
     buildLists();
     solveDensity();
     computeAccelerations(cloud_.velocity);
+    cloud_.densityRateOld = cloud_.densityRate;
+    lastDeltaT_ = 0;
     collectStatistics();
-
-    // The density rate for the first guess (57) uses v(0)
     (void)n;
 }
 
@@ -422,13 +505,26 @@ void Foam::sphModel::restart()
 void Foam::sphModel::step(const scalar dt)
 {
     const label n = cloud_.size();
+    double t0 = wallClock();
+
+    reorderParticles();
 
     // Kick and drift (59)-(61); the old acceleration is kept for the
     // predicted velocity
-    vectorField vHalf(cloud_.velocity);
-    vectorField aOld(cloud_.acceleration);
-    asArray(vHalf) += (0.5*dt)*asArray(aOld);
-    asArray(cloud_.position) += dt*asArray(vHalf);
+    vectorField vHalf(n);
+    vectorField& aOld = cloud_.acceleration;     // until the new forces
+    {
+        vector* __restrict__ vh = vHalf.data();
+        vector* __restrict__ x = cloud_.position.data();
+        const vector* __restrict__ v = cloud_.velocity.cdata();
+        const vector* __restrict__ a = aOld.cdata();
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
+        {
+            vh[i] = v[i] + (0.5*dt)*a[i];
+            x[i] += dt*vh[i];
+        }
+    }
 
     // A particle behind a mirror wall has swapped places with its image:
     // put it back (x -> G(x), v -> dG/dx v), which leaves the mirrored
@@ -437,6 +533,7 @@ void Foam::sphModel::step(const scalar dt)
         walls_.reflectBehindMirrors(cloud_.position, vHalf, aOld);
     if (periodic_.any())
     {
+        #pragma omp parallel for schedule(static)
         for (label i = 0; i < n; ++i)
         {
             periodic_.wrapPoint(cloud_.position[i]);
@@ -449,31 +546,61 @@ void Foam::sphModel::step(const scalar dt)
         scalarField& rho = cloud_.density;
         scalarField& h = cloud_.smoothingLength;
         const scalarField& C = cloud_.hConstant;
+        const scalarField& rate = cloud_.densityRate;
+        const scalarField& rateOld = cloud_.densityRateOld;
+        const scalar ab2 = lastDeltaT_ > 0 ? 0.5*dt/lastDeltaT_ : 0;
         #pragma omp parallel for schedule(static)
         for (label i = 0; i < n; ++i)
         {
-            rho[i] *= std::exp(dt*cloud_.densityRate[i]/rho[i]);
+            // the rate at the half step: rhoDot + dt/2 d(rhoDot)/dt
+            const scalar rateMid = rate[i] + ab2*(rate[i] - rateOld[i]);
+            rho[i] *= std::exp(dt*rateMid/rho[i]);
             const scalar ratio = C[i]/rho[i];
             h[i] = dim_ == 1 ? ratio : dim_ == 2 ? std::sqrt(ratio) : std::cbrt(ratio);
         }
     }
 
+    double t1 = wallClock();
+    times_.integration += t1 - t0;
+
     buildLists();
+    double t2 = wallClock();
+    times_.search += t2 - t1;
+
     solveDensity();
+    double t3 = wallClock();
+    times_.density += t3 - t2;
+    const label rebuildsTime = stats_.nRebuilds;
+    (void)rebuildsTime;
 
     // Forces at the new positions, with the predicted velocity
     const scalar rateOld = dissipationRate_;
-    cloud_.velocity = vHalf;
-    asArray(cloud_.velocity) += (0.5*dt)*asArray(aOld);
+    cloud_.densityRateOld = cloud_.densityRate;
+    lastDeltaT_ = dt;
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        cloud_.velocity[i] = vHalf[i] + (0.5*dt)*aOld[i];
+    }
     computeAccelerations(cloud_.velocity);
+    double t4 = wallClock();
+    times_.forces += t4 - t3;
 
     // Second kick
-    cloud_.velocity = vHalf;
-    asArray(cloud_.velocity) += (0.5*dt)*asArray(cloud_.acceleration);
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        cloud_.velocity[i] = vHalf[i] + (0.5*dt)*cloud_.acceleration[i];
+    }
 
     dissipated_ += 0.5*dt*(rateOld + dissipationRate_);
 
     collectStatistics();
+    times_.integration += wallClock() - t4;
+    ++stepIndex_;
+    times_.steps += 1;
+    times_.iterations += stats_.density.totalIterations;
+    times_.particleSteps += n;
 }
 
 
@@ -482,7 +609,9 @@ Foam::scalar Foam::sphModel::stableDeltaT(const scalar maxCo) const
     scalar dt = GREAT;
     scalar hMin = GREAT;
     const sphCloud& c = cloud_;
-    forAll(c.position, i)
+    const label n = c.size();
+    #pragma omp parallel for schedule(static) reduction(min:dt, hMin)
+    for (label i = 0; i < n; ++i)
     {
         const scalar speed = c.soundSpeed[i] + mag(c.velocity[i]);
         if (speed > 0)

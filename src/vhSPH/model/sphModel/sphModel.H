@@ -14,7 +14,9 @@ Description
 
         kick    v(n+1/2) = v(n) + dt/2 a(n)                 (59, 61)
         drift   x(n+1)   = x(n) + dt v(n+1/2)               (60)
-        guess   rho(0)   = rho(n) exp(dt rhoDot/rho)        (57)
+        guess   rho(0)   = rho(n) exp(dt rhoDot/rho)        (57), with
+                the rate at the half step extrapolated from this step's
+                and the last (second order; the paper's form is first)
         search  neighbour lists and wall contacts, radius 2h(1 + margin)
         density Newton-Raphson to tolerance, h = h(rho), beta (51-58, 24)
         state   p, c, pi from the equation of state         (33)
@@ -107,6 +109,20 @@ public:
         }
     };
 
+    //- Wall-clock seconds spent in the parts of the steps
+    struct phaseTimes
+    {
+        scalar search = 0;
+        scalar density = 0;
+        scalar forces = 0;
+        scalar integration = 0;
+        label steps = 0;
+        label iterations = 0;       //- Newton-Raphson corrections, summed
+        label particleSteps = 0;
+
+        void reset() { *this = phaseTimes(); }
+    };
+
     //- What the last density solution and search did
     struct stepStatistics
     {
@@ -173,8 +189,19 @@ private:
         scalar dissipated_;
         scalar dissipationRate_;
 
+        //- The last time step (for the second-order density guess)
+        scalar lastDeltaT_;
+
+        //- Steps taken (the time index), and the interval of reordering
+        //- the particles into the order of the tree (memory locality)
+        label stepIndex_;
+        label reorderInterval_;
+
         //- Statistics of the last step
         stepStatistics stats_;
+
+        //- Time spent, by part
+        phaseTimes times_;
 
 
     // Private Member Functions
@@ -186,6 +213,10 @@ private:
             for (direction k = dim_; k < 3; ++k) p[k] = 0;
             return p;
         }
+
+        //- Every reorderInterval steps, store the particles along a Morton
+        //- curve (memory locality only)
+        void reorderParticles();
 
         //- Lists for the current positions and smoothing lengths
         void buildLists();
@@ -249,6 +280,7 @@ public:
             scalar hRatio() const { return hRatio_; }
             const vector& bodyForce() const { return bodyForce_; }
             const stepStatistics& statistics() const { return stats_; }
+            phaseTimes& times() { return times_; }
             scalar dissipated() const { return dissipated_; }
             scalar dissipationRate() const { return dissipationRate_; }
             void setDissipated(const scalar e, const scalar rate)
@@ -256,6 +288,8 @@ public:
                 dissipated_ = e;
                 dissipationRate_ = rate;
             }
+            void setLastDeltaT(const scalar dt) { lastDeltaT_ = dt; }
+            void setStepIndex(const label i) { stepIndex_ = i; }
 
             sphCloud& cloud() { return cloud_; }
             const sphCloud& cloud() const { return cloud_; }

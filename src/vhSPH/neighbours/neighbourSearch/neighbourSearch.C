@@ -6,9 +6,52 @@
 
 #include "neighbourSearch.H"
 #include <algorithm>
+#include <cstdint>
+#include "SubList.H"
 
 // Number of list chunks (fixed, so that results do not depend on threads)
-static constexpr Foam::label targetChunkSize = 2048;
+static constexpr Foam::label targetChunkSize = 256;
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- Mark the candidates within max(R_i, R_c) of a particle: single precision
+//  with a relative allowance of 1e-5 on the squared radius, so that no pair
+//  within the radius in double precision is missed (one just beyond it may
+//  be kept: the pair loops test the kernel's support in double precision).
+//  Compiled for AVX2 and for any x86-64, chosen at run time.
+#if defined(__GNUC__) && defined(__x86_64__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void markCandidates
+(
+    const float* __restrict__ cx,
+    const float* __restrict__ cy,
+    const float* __restrict__ cz,
+    const float* __restrict__ cR2,
+    const int n,
+    const float xi,
+    const float yi,
+    const float zi,
+    const float Ri2,
+    unsigned char* __restrict__ mark
+)
+{
+    for (int c = 0; c < n; ++c)
+    {
+        const float dx = cx[c] - xi;
+        const float dy = cy[c] - yi;
+        const float dz = cz[c] - zi;
+        const float r2 = dx*dx + dy*dy + dz*dz;
+        const float R2 = cR2[c] > Ri2 ? cR2[c] : Ri2;
+        mark[c] = r2 < 1.00001f*R2;
+    }
+}
+
+} // End anonymous namespace
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -26,6 +69,7 @@ Foam::neighbourSearch::neighbourSearch
     periodic_(periodic),
     images_(),
     order_(),
+    root_(0),
     nodes_(),
     leaves_(),
     chunks_(),
@@ -92,84 +136,137 @@ Foam::neighbourSearch::neighbourSearch
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::label Foam::neighbourSearch::buildNode
+void Foam::neighbourSearch::buildTree
 (
     const vectorField& x,
     const scalarField& radius,
-    const labelUList& ids,
-    const label begin,
-    const label end
+    const labelUList& ids
 )
 {
-    const label nodei = nodes_.size();
+    const label n = x.size();
 
-    // Bounding box and largest radius
-    point bbMin(x[order_[begin]]);
-    point bbMax(bbMin);
-    scalar maxR = 0;
-    for (label k = begin; k < end; ++k)
+    // Morton (Z-order) keys of the positions in their bounding box, 21 bits
+    // per direction; ties broken by id, so the order follows from positions
+    // and ids alone
+    point lo(x[0]), hi(x[0]);
+    for (label i = 1; i < n; ++i)
     {
-        const point& p = x[order_[k]];
-        bbMin = min(bbMin, p);
-        bbMax = max(bbMax, p);
-        maxR = max(maxR, radius[order_[k]]);
+        lo = min(lo, x[i]);
+        hi = max(hi, x[i]);
     }
-
-    node nd;
-    nd.bbMin = bbMin;
-    nd.bbMax = bbMax;
-    nd.maxRadius = maxR;
-    nd.begin = begin;
-    nd.end = end;
-    nd.left = -1;
-    nd.right = -1;
-    nodes_.append(nd);
-
-    if (end - begin <= leafSize_)
+    const vector span = max(hi - lo, vector::uniform(VSMALL));
+    List<std::pair<uint64_t, label>> keys(n);
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
     {
-        // Leaf: sort by id for an order independent of storage
-        std::sort
-        (
-            order_.begin() + begin,
-            order_.begin() + end,
-            [&](const label a, const label b) { return ids[a] < ids[b]; }
-        );
-        leaves_.append(nodei);
-        return nodei;
-    }
-
-    // Split the widest direction at the median; ties broken by id
-    direction splitDir = 0;
-    scalar widest = -1;
-    for (direction k = 0; k < dim_; ++k)
-    {
-        if (bbMax[k] - bbMin[k] > widest)
+        uint64_t c[3] = {0, 0, 0};
+        for (direction k = 0; k < dim_; ++k)
         {
-            widest = bbMax[k] - bbMin[k];
-            splitDir = k;
+            const scalar s = (x[i][k] - lo[k])/span[k];
+            c[k] = uint64_t(min(max(s, scalar(0)), scalar(1))*2097151.0);
+        }
+        uint64_t key = 0;
+        for (int b = 20; b >= 0; --b)
+        {
+            for (direction k = 0; k < dim_; ++k)
+            {
+                key = (key << 1) | ((c[k] >> b) & 1);
+            }
+        }
+        keys[i] = std::make_pair(key, i);
+    }
+    // Sorted in parts in parallel, then merged (a total order: the result is
+    // the same for any number of parts)
+    auto less = [&](const std::pair<uint64_t, label>& a, const std::pair<uint64_t, label>& b)
+    {
+        return a.first < b.first || (a.first == b.first && ids[a.second] < ids[b.second]);
+    };
+    const label nParts = n > 20000 ? 4 : 1;
+    #pragma omp parallel for schedule(static)
+    for (label p = 0; p < nParts; ++p)
+    {
+        std::sort(keys.begin() + (n*p)/nParts, keys.begin() + (n*(p + 1))/nParts, less);
+    }
+    for (label width = 1; width < nParts; width *= 2)
+    {
+        #pragma omp parallel for schedule(static)
+        for (label p = 0; p < nParts; p += 2*width)
+        {
+            if (p + width < nParts)
+            {
+                std::inplace_merge
+                (
+                    keys.begin() + (n*p)/nParts,
+                    keys.begin() + (n*(p + width))/nParts,
+                    keys.begin() + (n*min(p + 2*width, nParts))/nParts,
+                    less
+                );
+            }
         }
     }
+    forAll(order_, k)
+    {
+        order_[k] = keys[k].second;
+    }
 
-    const label mid = begin + (end - begin)/2;
-    std::nth_element
-    (
-        order_.begin() + begin,
-        order_.begin() + mid,
-        order_.begin() + end,
-        [&](const label a, const label b)
+    // Leaves: runs of leafSize along the curve; then each level pairs the
+    // nodes of the one below, up to the root (a linear bounding-volume tree)
+    const label nLeaves = (n + leafSize_ - 1)/leafSize_;
+    nodes_.setSize(nLeaves);
+    #pragma omp parallel for schedule(static)
+    for (label l = 0; l < nLeaves; ++l)
+    {
+        node nd;
+        nd.begin = l*leafSize_;
+        nd.end = min(n, nd.begin + leafSize_);
+        nd.left = -1;
+        nd.right = -1;
+        nd.bbMin = x[order_[nd.begin]];
+        nd.bbMax = nd.bbMin;
+        nd.maxRadius = 0;
+        for (label k = nd.begin; k < nd.end; ++k)
         {
-            const scalar xa = x[a][splitDir];
-            const scalar xb = x[b][splitDir];
-            return xa < xb || (xa == xb && ids[a] < ids[b]);
+            const point& p = x[order_[k]];
+            nd.bbMin = min(nd.bbMin, p);
+            nd.bbMax = max(nd.bbMax, p);
+            nd.maxRadius = max(nd.maxRadius, radius[order_[k]]);
         }
-    );
-
-    const label left = buildNode(x, radius, ids, begin, mid);
-    const label right = buildNode(x, radius, ids, mid, end);
-    nodes_[nodei].left = left;
-    nodes_[nodei].right = right;
-
-    return nodei;
+        nodes_[l] = nd;
+    }
+    nodes_.setCapacity(2*nLeaves + 1);
+    leaves_.setSize(nLeaves);
+    DynamicList<label> level(nLeaves);
+    for (label l = 0; l < nLeaves; ++l)
+    {
+        leaves_[l] = l;
+        level.append(l);
+    }
+    while (level.size() > 1)
+    {
+        DynamicList<label> up((level.size() + 1)/2);
+        for (label k = 0; k < level.size(); k += 2)
+        {
+            if (k + 1 == level.size())
+            {
+                up.append(level[k]);
+                continue;
+            }
+            const node& a = nodes_[level[k]];
+            const node& b = nodes_[level[k + 1]];
+            node nd;
+            nd.bbMin = min(a.bbMin, b.bbMin);
+            nd.bbMax = max(a.bbMax, b.bbMax);
+            nd.maxRadius = max(a.maxRadius, b.maxRadius);
+            nd.begin = a.begin;
+            nd.end = b.end;
+            nd.left = level[k];
+            nd.right = level[k + 1];
+            up.append(nodes_.size());
+            nodes_.append(nd);
+        }
+        level.transfer(up);
+    }
+    root_ = level[0];
 }
 
 
@@ -226,7 +323,7 @@ void Foam::neighbourSearch::build
             << exit(FatalError);
     }
 
-    buildNode(x, radius, ids, 0, n);
+    buildTree(x, radius, ids);
 
     // Chunks of whole leaves, about targetChunkSize particles each
     DynamicList<label> chunkFirstLeaf;
@@ -249,6 +346,7 @@ void Foam::neighbourSearch::build
     const List<node>& nodes = nodes_;
     const labelList& order = order_;
     const label dim = dim_;
+    const label root = root_;
 
     #pragma omp parallel for schedule(dynamic, 1)
     for (label c = 0; c < nChunks; ++c)
@@ -267,24 +365,24 @@ void Foam::neighbourSearch::build
         DynamicList<label> candidateLeaves(64);
         DynamicList<label> stack(64);
 
-        // Candidate buffers (contiguous for the distance loop)
-        DynamicList<label> candIndex(256);
-        DynamicList<point> candPos(256);
-        DynamicList<scalar> candRadius(256);
-
-        // Per particle of a leaf, its neighbours over all images (kept
-        // between leaves so that nothing is allocated per particle)
-        List<DynamicList<label>> found(leafSize_ + 1);
+        // Candidates of a leaf, over all its images, as structure of arrays
+        // in one frame: the image T(x_J) of each candidate, so that every
+        // particle of the leaf compares its own position with them
+        DynamicList<label> candCode(512);
+        DynamicList<scalar> candX(512), candY(512), candZ(512), candR(512);
+        DynamicList<float> fx(512), fy(512), fz(512), fR2(512);
+        DynamicList<unsigned char> marks(512);
+        DynamicList<label> keep(512);
 
         for (label leafi = leafBegin; leafi < leafEnd; ++leafi)
         {
             const node& L = nodes[leaves_[leafi]];
-            const label nLeaf = L.end - L.begin;
 
-            for (label k = 0; k < nLeaf; ++k)
-            {
-                found[k].clear();
-            }
+            candCode.clear();
+            candX.clear();
+            candY.clear();
+            candZ.clear();
+            candR.clear();
 
             forAll(images_, imagei)
             {
@@ -301,20 +399,20 @@ void Foam::neighbourSearch::build
                 {
                     lo = point::uniform(GREAT);
                     hi = point::uniform(-GREAT);
-                    for (label c = 0; c < 8; ++c)
+                    for (label k = 0; k < 8; ++k)
                     {
                         const point corner
                         (
-                            (c & 1) ? L.bbMax.x() : L.bbMin.x(),
-                            (c & 2) ? L.bbMax.y() : L.bbMin.y(),
-                            (c & 4) ? L.bbMax.z() : L.bbMin.z()
+                            (k & 1) ? L.bbMax.x() : L.bbMin.x(),
+                            (k & 2) ? L.bbMax.y() : L.bbMin.y(),
+                            (k & 4) ? L.bbMax.z() : L.bbMin.z()
                         );
                         const point p = T.inverse(corner);
                         lo = min(lo, p);
                         hi = max(hi, p);
                     }
-                    const scalar reach = max(L.maxRadius, nodes[0].maxRadius);
-                    if (boxDistanceSqr(lo, hi, nodes[0]) >= reach*reach)
+                    const scalar reach = max(L.maxRadius, nodes[root].maxRadius);
+                    if (boxDistanceSqr(lo, hi, nodes[root]) >= reach*reach)
                     {
                         continue;
                     }
@@ -323,7 +421,7 @@ void Foam::neighbourSearch::build
                 // Leaves within reach
                 candidateLeaves.clear();
                 stack.clear();
-                stack.append(0);
+                stack.append(root);
                 while (stack.size())
                 {
                     const node& N = nodes[stack.remove()];
@@ -342,54 +440,66 @@ void Foam::neighbourSearch::build
                         stack.append(N.left);
                     }
                 }
-                if (candidateLeaves.empty())
-                {
-                    continue;
-                }
 
-                // Gather candidates in tree order
-                candIndex.clear();
-                candPos.clear();
-                candRadius.clear();
+                const label code = imagei << imageShift;
                 for (const label nodej : candidateLeaves)
                 {
                     const node& N = nodes[nodej];
                     for (label k = N.begin; k < N.end; ++k)
                     {
                         const label j = order[k];
-                        candIndex.append(j);
-                        candPos.append(x[j]);
-                        candRadius.append(radius[j]);
-                    }
-                }
-                const label nCand = candIndex.size();
-                const label code = imagei << imageShift;
-
-                for (label k = L.begin; k < L.end; ++k)
-                {
-                    const label i = order[k];
-                    const point xi = imagei == 0 ? x[i] : T.inverse(x[i]);
-                    const scalar Ri = radius[i];
-                    DynamicList<label>& out = found[k - L.begin];
-
-                    for (label c2 = 0; c2 < nCand; ++c2)
-                    {
-                        const vector d = candPos[c2] - xi;
-                        scalar r2 = d.x()*d.x();
-                        if (dim > 1) r2 += d.y()*d.y();
-                        if (dim > 2) r2 += d.z()*d.z();
-                        const scalar R = max(Ri, candRadius[c2]);
-                        if (r2 < R*R && (imagei != 0 || candIndex[c2] != i))
-                        {
-                            out.append(candIndex[c2] | code);
-                        }
+                        const point p = imagei == 0 ? x[j] : T.apply(x[j]);
+                        candCode.append(j | code);
+                        candX.append(p.x());
+                        candY.append(p.y());
+                        candZ.append(p.z());
+                        candR.append(radius[j]);
                     }
                 }
             }
 
+            // In single precision about the leaf's centre
+            const label nCand = candCode.size();
+            const point centre = 0.5*(L.bbMin + L.bbMax);
+            fx.setSize(nCand);
+            fy.setSize(nCand);
+            fz.setSize(nCand);
+            fR2.setSize(nCand);
+            marks.setSize(nCand);
+            keep.setSize(nCand);
+            for (label c2 = 0; c2 < nCand; ++c2)
+            {
+                fx[c2] = float(candX[c2] - centre.x());
+                fy[c2] = dim > 1 ? float(candY[c2] - centre.y()) : 0.0f;
+                fz[c2] = dim > 2 ? float(candZ[c2] - centre.z()) : 0.0f;
+                fR2[c2] = float(candR[c2]*candR[c2]);
+            }
+
             for (label k = L.begin; k < L.end; ++k)
             {
-                ch.neighbours.append(found[k - L.begin]);
+                const label i = order[k];
+                const point& xi = x[i];
+                markCandidates
+                (
+                    fx.cdata(), fy.cdata(), fz.cdata(), fR2.cdata(), nCand,
+                    float(xi.x() - centre.x()),
+                    dim > 1 ? float(xi.y() - centre.y()) : 0.0f,
+                    dim > 2 ? float(xi.z() - centre.z()) : 0.0f,
+                    float(radius[i]*radius[i]),
+                    marks.data()
+                );
+                // Keep the marked ones but the particle itself, without
+                // branches
+                label m = 0;
+                label* kept = keep.data();
+                const label* code = candCode.cdata();
+                const unsigned char* mk = marks.cdata();
+                for (label c2 = 0; c2 < nCand; ++c2)
+                {
+                    kept[m] = code[c2];
+                    m += mk[c2] & (code[c2] != i);
+                }
+                ch.neighbours.append(SubList<label>(keep, m));
                 ch.offsets[k - ch.begin + 1] = ch.neighbours.size();
             }
         }

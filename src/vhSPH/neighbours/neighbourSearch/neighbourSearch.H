@@ -12,9 +12,9 @@ Description
     are symmetric and serve both the gather sums of the density (r < 2h_I)
     and the scatter terms of the forces (r < 2h_J).
 
-    A kd-tree over the particles (leaves of at most leafSize particles,
-    split at the median of the widest direction) stores in each node its
-    bounding box and its largest radius.  A leaf L visits a node N when the
+    A bounding-volume tree over the particles (sorted along a Morton curve,
+    leaves of leafSize consecutive particles, each level pairing the nodes
+    below) stores in each node its bounding box and its largest radius.  A leaf L visits a node N when the
     boxes are closer than max(maxR_L, maxR_N), so the cost per particle stays
     O(log N + neighbours) however much the radius varies across the cloud
     (where a cell list sized by the largest radius does not).
@@ -26,9 +26,9 @@ Description
     radius is below the periodic length.
 
     The tree order is a pure function of the particle positions and ids
-    (ties broken by id, leaves sorted by id), and the lists of each particle
-    are in tree order, so sums over neighbours do not depend on the order
-    particles are stored in or on the number of threads.
+    (Morton keys, ties broken by id), and the lists of each particle are in
+    tree order, so sums over neighbours do not depend on the order particles
+    are stored in or on the number of threads.
 
     The lists are stored in tree order, in a fixed number of chunks (each
     filled by one thread); loop over them with forAllParticles().
@@ -190,8 +190,9 @@ private:
         //- Particle index of each tree position
         labelList order_;
 
-        //- Tree nodes; node 0 is the root
+        //- Tree nodes, leaves first, and the root
         DynamicList<node> nodes_;
+        label root_;
 
         //- Leaves (node indices) in tree order
         DynamicList<label> leaves_;
@@ -205,14 +206,13 @@ private:
 
     // Private Member Functions
 
-        //- Build the tree below a node, recursively
-        label buildNode
+        //- The tree: particles along a Morton curve, leaves of leafSize,
+        //- levels pairing the nodes below
+        void buildTree
         (
             const vectorField& x,
             const scalarField& radius,
-            const labelUList& ids,
-            const label begin,
-            const label end
+            const labelUList& ids
         );
 
         //- Squared distance between two boxes

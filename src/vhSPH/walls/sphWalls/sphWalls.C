@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "sphWalls.H"
+#include "SubField.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -47,17 +48,36 @@ void Foam::sphWalls::build
         return;
     }
 
-    // Contacts of every wall, in wall order and particle order
+    // Contacts of every wall, in blocks of particles (in parallel; a fixed
+    // number of blocks, so the result does not depend on the threads), in
+    // wall order and particle order within a block
+    const label nBlocks = min(n, label(64));
+    List<DynamicList<sphWall::contact>> blockContacts(nBlocks);
+    List<DynamicList<label>> blockWall(nBlocks);
+    #pragma omp parallel for schedule(dynamic, 1)
+    for (label b = 0; b < nBlocks; ++b)
+    {
+        const label begin = (n*b)/nBlocks;
+        const label end = (n*(b + 1))/nBlocks;
+        const SubField<vector> xb(x, end - begin, begin);
+        const SubField<scalar> rb(reach, end - begin, begin);
+        forAll(walls_, w)
+        {
+            const label start = blockContacts[b].size();
+            walls_[w].contacts(xb, rb, blockContacts[b]);
+            for (label c = start; c < blockContacts[b].size(); ++c)
+            {
+                blockContacts[b][c].particle += begin;
+                blockWall[b].append(w);
+            }
+        }
+    }
     DynamicList<sphWall::contact> all;
     DynamicList<label> wallOf;
-    forAll(walls_, w)
+    for (label b = 0; b < nBlocks; ++b)
     {
-        const label start = all.size();
-        walls_[w].contacts(x, reach, all);
-        for (label c = start; c < all.size(); ++c)
-        {
-            wallOf.append(w);
-        }
+        all.append(blockContacts[b]);
+        wallOf.append(blockWall[b]);
     }
 
     // Stable counting sort by particle
@@ -126,26 +146,51 @@ void Foam::sphWalls::buildGhosts
     forAll(ids, i) idBase = max(idBase, ids[i] + 1);
     const label nW = mirrorWalls.size();
 
+    // In parallel blocks of particles, joined in order
+    const label nBlocks = min(n, label(64));
+    List<DynamicList<point>> bPos(nBlocks);
+    List<DynamicList<label>> bParent(nBlocks), bIds(nBlocks);
+    List<DynamicList<tensor>> bJac(nBlocks);
+    #pragma omp parallel for schedule(dynamic, 1)
+    for (label b = 0; b < nBlocks; ++b)
+    {
+        const label begin = (n*b)/nBlocks;
+        const label end = (n*(b + 1))/nBlocks;
+        for (label i = begin; i < end; ++i)
+        {
+            forAll(mirrorWalls, k)
+            {
+                point g;
+                tensor J;
+                scalar y;
+                walls_[mirrorWalls[k]].mirror(x[i], g, J, y);
+                if (y >= 0 && y < reach[i])
+                {
+                    bPos[b].append(g);
+                    bParent[b].append(i);
+                    bJac[b].append(J);
+                    bIds[b].append(idBase + ids[i]*nW + k);
+                }
+            }
+        }
+    }
     DynamicList<point> pos;
     DynamicList<label> parent;
     DynamicList<tensor> jac;
+    for (label b = 0; b < nBlocks; ++b)
+    {
+        pos.append(bPos[b]);
+        parent.append(bParent[b]);
+        jac.append(bJac[b]);
+        ghostIds.append(bIds[b]);
+    }
+    for (const label p : parent)
+    {
+        ++ghosts.offsets[p + 1];
+    }
     for (label i = 0; i < n; ++i)
     {
-        forAll(mirrorWalls, k)
-        {
-            point g;
-            tensor J;
-            scalar y;
-            walls_[mirrorWalls[k]].mirror(x[i], g, J, y);
-            if (y >= 0 && y < reach[i])
-            {
-                pos.append(g);
-                parent.append(i);
-                jac.append(J);
-                ghostIds.append(idBase + ids[i]*nW + k);
-            }
-        }
-        ghosts.offsets[i + 1] = parent.size();
+        ghosts.offsets[i + 1] += ghosts.offsets[i];
     }
     ghosts.position = pointField(std::move(pos));
     ghosts.parent.transfer(parent);
@@ -164,25 +209,28 @@ Foam::label Foam::sphWalls::reflectBehindMirrors
     forAll(walls_, w)
     {
         const sphWall& wall = walls_[w];
+        const label n = x.size();
         if (wall.isMirror())
         {
             const Pair<vector> plane(wall.mirrorPlane());
-            const vector& n = plane.second();
-            forAll(x, i)
+            const vector& nw = plane.second();
+            #pragma omp parallel for schedule(static) reduction(+:count)
+            for (label i = 0; i < n; ++i)
             {
-                const scalar y = (x[i] - plane.first()) & n;
+                const scalar y = (x[i] - plane.first()) & nw;
                 if (y < 0)
                 {
-                    x[i] -= 2*y*n;
-                    v[i] -= 2*(v[i] & n)*n;
-                    a[i] -= 2*(a[i] & n)*n;
+                    x[i] -= 2*y*nw;
+                    v[i] -= 2*(v[i] & nw)*nw;
+                    a[i] -= 2*(a[i] & nw)*nw;
                     ++count;
                 }
             }
         }
         else if (wall.ghostMirror())
         {
-            forAll(x, i)
+            #pragma omp parallel for schedule(static) reduction(+:count)
+            for (label i = 0; i < n; ++i)
             {
                 point g;
                 tensor J;
