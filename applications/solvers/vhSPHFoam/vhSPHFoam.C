@@ -32,6 +32,7 @@ Description
 #include "fvMesh.H"
 #include "columnFvMesh.H"
 #include "sphCase.H"
+#include <new>
 
 using namespace Foam;
 
@@ -50,23 +51,34 @@ int main(int argc, char *argv[])
     #include "checkControlDict.H"
     #include "createTime.H"
     #include "createMesh.H"
-    #include "createFields.H"
-
-    Info<< "\nStarting time loop\n" << endl;
-
-    while (runTime.run())
+    try
     {
-        sph.setDeltaT();
+        #include "createFields.H"
 
-        ++runTime;
+        Info<< "\nStarting time loop\n" << endl;
 
-        Info<< "Time = " << runTime.timeName() << nl << endl;
+        while (runTime.run())
+        {
+            sph.setDeltaT();
 
-        sph.evolve();
+            ++runTime;
 
-        sph.write();
+            Info<< "Time = " << runTime.timeName() << nl << endl;
 
-        runTime.printExecutionTime(Info);
+            sph.evolve();
+
+            sph.write();
+
+            runTime.printExecutionTime(Info);
+        }
+    }
+    catch (const std::bad_alloc&)
+    {
+        FatalErrorInFunction
+            << "Out of memory at time " << runTime.timeName()
+            << ": the cloud needs more memory than the machine (or the limit"
+            << " on the address space) allows; nothing more was written"
+            << nl << exit(FatalError);
     }
 
     Info<< "End\n" << endl;

@@ -10,6 +10,9 @@
 #include "OSspecific.H"
 #include "IFstream.H"
 #include "Random.H"
+#include "mathematicalConstants.H"
+#include <sys/resource.h>
+#include <unistd.h>
 #include <cstdio>
 #include <chrono>
 #include <cstdlib>
@@ -122,6 +125,10 @@ Foam::sphCase::sphCase(Time& runTime, const fvMesh& mesh)
             sphDict::getInRangeOrDefault(cd, "minDeltaTRatio", 1e-4, 0, 1);
     }
 
+    // Crossings only reported: particles behind a gamma wall are put back
+    model_->setReflectCrossings(wallCrossing_ == checkAction::warn);
+    model_->setDomain(mesh.bounds());
+
     // Time-step controls of controlDict
     const dictionary& cd = runTime.controlDict();
     adjustTimeStep_ = cd.getOrDefault<Switch>("adjustTimeStep", false);
@@ -184,6 +191,7 @@ void Foam::sphCase::start()
         << in.size << " particles" << nl;
 
     checkInitialCloud();
+    checkMemory(in.size);
 
     dictionary state;
     const bool haveState = io_.readState(timeName, state);
@@ -308,6 +316,78 @@ void Foam::sphCase::checkInitialCloud() const
                 << " the fluid) or the particle regions" << nl
                 << exit(FatalError);
         }
+    }
+}
+
+
+void Foam::sphCase::checkMemory(const label n) const
+{
+    // What a particle needs: its fields, its neighbour list (4 bytes an
+    // entry, up to twice the entries for growth) and the step's temporaries
+    const label dim = model_->dim();
+    const scalar eta = model_->hRatio()*2*1.02;
+    const scalar nbrs =
+        dim == 1 ? 2*eta
+      : dim == 2 ? constant::mathematical::pi*eta*eta
+      : 4.0/3.0*constant::mathematical::pi*eta*eta*eta;
+    const scalar perParticle =
+        sphCloud::bytesPerParticle() + 2*4*nbrs + 200;
+    const scalar need = perParticle*n;
+
+    // What there is: the memory available, and any limit on the address
+    // space
+    scalar available = GREAT;
+    {
+        IFstream is("/proc/meminfo");
+        if (is.good())
+        {
+            string line;
+            while (is.getLine(line))
+            {
+                if (line.find("MemAvailable:") == 0)
+                {
+                    available = 1024*std::atof(line.substr(13).c_str());
+                    break;
+                }
+            }
+        }
+        struct rlimit lim;
+        if (getrlimit(RLIMIT_AS, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY)
+        {
+            // less what the process holds already (the mesh, the libraries)
+            scalar used = 0;
+            IFstream st("/proc/self/statm");
+            if (st.good())
+            {
+                scalar pages = 0;
+                st >> pages;
+                used = pages*sysconf(_SC_PAGESIZE);
+            }
+            available = min(available, scalar(lim.rlim_cur) - used);
+        }
+    }
+
+    Info<< "Memory: the cloud of " << n << " particles needs about "
+        << need/1048576.0 << " MiB (" << perParticle << " bytes a particle); ";
+    if (available < GREAT)
+    {
+        Info<< available/1048576.0 << " MiB available" << nl << endl;
+    }
+    else
+    {
+        Info<< "no limit found" << nl << endl;
+    }
+
+    if (need > available)
+    {
+        FatalErrorInFunction
+            << "Not enough memory for the cloud of " << n << " particles: it"
+            << " needs about " << need/1048576.0 << " MiB and "
+            << available/1048576.0 << " MiB are available (MemAvailable, or"
+            << " the limit on the address space less what is in use)" << nl
+            << "    Use fewer particles (a larger dx in"
+            << " system/sphSetParticlesDict) or a machine with more memory"
+            << nl << exit(FatalError);
     }
 }
 
@@ -437,7 +517,13 @@ void Foam::sphCase::fault(const checkAction action, const string& message)
         return;
     }
 
-    if (backup_.valid)
+    if (!backup_.valid || backup_.timeIndex == runTime_.startTimeIndex())
+    {
+        Info<< "The state before the fault is the start, time "
+            << runTime_.timeName(runTime_.startTime().value())
+            << ", already written" << endl;
+    }
+    else if (backup_.valid)
     {
         // Write the state of the step before the fault: its positions and
         // velocities, with the densities and forces solved for them
@@ -651,13 +737,19 @@ void Foam::sphCase::setDeltaT()
 
     if (firstDeltaT_ == 0)
     {
-        firstDeltaT_ = dt;
+        // The reference: the CFL step at the reference wave speed
+        const sphCloud& cl = model_->cloud();
+        scalar hMin = GREAT;
+        forAll(cl.smoothingLength, i) hMin = min(hMin, cl.smoothingLength[i]);
+        const scalar cRef = model_->eos().c(model_->eos().referenceDensity());
+        firstDeltaT_ = cRef > 0 && hMin < GREAT ? maxCo_*hMin/cRef : dt;
     }
     if (adjustTimeStep_ && dt < minDeltaTRatio_*firstDeltaT_)
     {
         OStringStream os;
         os  << "The time step collapsed to " << dt << " at time "
-            << runTime_.timeName() << " (first step " << firstDeltaT_
+            << runTime_.timeName() << " (reference step maxCo h/c "
+            << firstDeltaT_
             << ", limit minDeltaTRatio " << minDeltaTRatio_ << ")";
         fault(checkAction::fatal, os.str());
     }
@@ -686,7 +778,24 @@ void Foam::sphCase::evolve()
         backup_.timeIndex = runTime_.timeIndex() - 1;
     }
 
-    model_->step(runTime_.deltaTValue());
+    if (!model_->step(runTime_.deltaTValue()))
+    {
+        const sphCloud& cloud = model_->cloud();
+        const label i = model_->statistics().outside;
+        OStringStream os;
+        os  << "Particle " << cloud.id[i] << " at " << cloud.position[i]
+            << " left the background mesh (bounds " << mesh_.bounds()
+            << ") at time " << runTime_.timeName()
+            << "; enlarge the mesh or add a wall";
+        fault(outsideMesh_, os.str());
+        if (outsideMesh_ == checkAction::warn)
+        {
+            FatalErrorInFunction
+                << os.str().c_str() << nl << "    A particle outside the"
+                << " mesh cannot be written; the run cannot go on"
+                << nl << exit(FatalError);
+        }
+    }
 
     const sphModel::stepStatistics& st = model_->statistics();
     Info<< "Density: iterations mean " << st.meanIterations
@@ -698,9 +807,22 @@ void Foam::sphCase::evolve()
     {
         Info<< ", list rebuilds " << st.nRebuilds;
     }
+    if (st.density.nCapped)
+    {
+        Info<< ", at the largest h " << st.density.nCapped;
+    }
     if (st.nMirrorSwaps)
     {
         Info<< ", put back behind mirrors " << st.nMirrorSwaps;
+    }
+    if (st.nReflected)
+    {
+        Info<< ", put back behind gamma walls " << st.nReflected;
+        wallCrossings_ += st.nReflected;
+        WarningInFunction
+            << st.nReflected << " particle(s) were behind a gamma wall at time "
+            << runTime_.timeName() << " and were put back (wallCrossing warn)"
+            << endl;
     }
     Info<< endl;
 

@@ -151,6 +151,9 @@ private:
         //- Check the initial cloud: sizes, values, walls, mesh
         void checkInitialCloud() const;
 
+        //- State the memory the cloud needs; fail if it is not available
+        void checkMemory(const label n) const;
+
         //- Cell of each particle (-1 outside the mesh)
         labelList findCells() const;
 

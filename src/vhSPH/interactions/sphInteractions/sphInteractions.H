@@ -56,6 +56,14 @@ struct densityControls
 
     //- Largest number of Newton-Raphson iterations
     label maxIterations = 25;
+
+    //- h may not grow past this times h at the reference density (a
+    //- particle that drifts away alone would have no solution); there the
+    //- particle keeps that h (the plain sum, beta = 1/Gamma)
+    scalar maxHRatio = 100;
+
+    //- The reference density
+    scalar referenceDensity = 1;
 };
 
 
@@ -95,6 +103,9 @@ struct densityStatistics
     //- Particles with a non-positive or non-finite result
     label nInvalid = 0;
     label firstInvalid = -1;
+
+    //- Particles held at the largest h
+    label nCapped = 0;
 };
 
 

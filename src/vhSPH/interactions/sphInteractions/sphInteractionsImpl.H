@@ -285,6 +285,10 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
     // A Newton correction below this is taken without checking its residual
     const scalar acceptStep = 0.1*std::sqrt(tol);
 
+    const scalar maxHRatio = controls.maxHRatio;
+    const scalar rhoRef = controls.referenceDensity;
+    List<char> cappedFlag(n, char(0));
+
     neighbours.forAllParticles
     (
         [&](const label i, const label* nbrs, const label nNbrs)
@@ -295,7 +299,10 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
             }
             const point xi = x[i];
             scalar rhoi = rho[i];
-            scalar hi = variableH ? smoothingLength(C[i], rhoi) : h[i];
+            const scalar hMax = maxHRatio*smoothingLength(C[i], rhoRef);
+            bool capped = variableH && smoothingLength(C[i], rhoi) > hMax;
+            scalar hi =
+                capped ? hMax : variableH ? smoothingLength(C[i], rhoi) : h[i];
             scalar S = 0, alpha = 0, Gamma = 1, hdGammadh = 0;
             label iter = 0;
             label count = 0;
@@ -336,10 +343,18 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
 
                 contacts.gamma(correction, i, invH, Gamma, hdGammadh);
 
-                if (!variableH)
+                if (!variableH || capped)
                 {
                     rhoi = S/Gamma;
                     residual[i] = 0;
+                    if (capped && smoothingLength(C[i], rhoi) < hMax)
+                    {
+                        // back below the cap: solve with h = h(rho)
+                        capped = false;
+                        hi = smoothingLength(C[i], rhoi);
+                        ++iter;
+                        continue;
+                    }
                     break;
                 }
 
@@ -382,6 +397,11 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
 
                 rhoi = rhoNew;
                 hi = hNew;
+                if (hi > hMax)
+                {
+                    capped = true;
+                    hi = hMax;
+                }
             }
 
             rho[i] = rhoi;
@@ -392,9 +412,10 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
 
             // beta (eq. 24 with y gamma'/h as in (55)); 1/Gamma for constant h
             cloud.beta[i] =
-                variableH
+                variableH && !capped
               ? 1/(-hdGammadh/Dim + alpha/(rhoi*Dim))
               : 1/Gamma;
+            cappedFlag[i] = capped;
         }
     );
 
@@ -426,6 +447,10 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
         if (variableH && 2*h[i] > searchRadius[i]*(1 + 1e-12))
         {
             ++stats.nOutOfReach;
+        }
+        if (cappedFlag[i])
+        {
+            ++stats.nCapped;
         }
     }
 

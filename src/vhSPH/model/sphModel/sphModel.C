@@ -153,6 +153,8 @@ Foam::sphModel::sphModel
     dissipationRate_(0),
     lastDeltaT_(0),
     stepIndex_(0),
+    reflectCrossings_(false),
+    domain_(),
     reorderInterval_
     (
         sphDict::getLabelInRangeOrDefault(dict, "reorderInterval", 10, 0, labelMax)
@@ -179,12 +181,15 @@ Foam::sphModel::sphModel
     if (dict.found("density", keyType::LITERAL))
     {
         const dictionary& dd = sphDict::subDict(dict, "density");
-        sphDict::checkKeywords(dd, {"tolerance", "maxIterations"});
+        sphDict::checkKeywords(dd, {"tolerance", "maxIterations", "maxHRatio"});
         densityControls_.tolerance =
             sphDict::getInRangeOrDefault(dd, "tolerance", 1e-13, 1e-16, 1e-2);
         densityControls_.maxIterations =
             sphDict::getLabelInRangeOrDefault(dd, "maxIterations", 25, 1, 1000);
+        densityControls_.maxHRatio =
+            sphDict::getInRangeOrDefault(dd, "maxHRatio", 100, 1, 1e12);
     }
+    densityControls_.referenceDensity = eos_->referenceDensity();
 
     barrierK_ = sqr(eos_->c(eos_->referenceDensity()));
 
@@ -221,8 +226,10 @@ void Foam::sphModel::reorderParticles()
             uint64_t c[3];
             for (direction k = 0; k < 3; ++k)
             {
-                const scalar s = (cloud_.position[i][k] - bb.min()[k])/span[k];
-                c[k] = uint64_t(min(max(s, scalar(0)), scalar(1))*2097151.0);
+                scalar s = (cloud_.position[i][k] - bb.min()[k])/span[k];
+                if (!(s >= 0)) s = 0;
+                if (!(s <= 1)) s = 1;
+                c[k] = uint64_t(s*2097151.0);
             }
             for (int b = 20; b >= 0; --b)
             {
@@ -502,7 +509,7 @@ void Foam::sphModel::restart()
 }
 
 
-void Foam::sphModel::step(const scalar dt)
+bool Foam::sphModel::step(const scalar dt)
 {
     const label n = cloud_.size();
     double t0 = wallClock();
@@ -531,12 +538,56 @@ void Foam::sphModel::step(const scalar dt)
     // system as it was
     stats_.nMirrorSwaps =
         walls_.reflectBehindMirrors(cloud_.position, vHalf, aOld);
+
+    // Particles behind a gamma wall, when crossings are only reported: put
+    // them back (reflected in the wall), counted, so the run can go on
+    stats_.nReflected = 0;
+    if (reflectCrossings_ && walls_.size())
+    {
+        wallContacts behindOnly;
+        walls_.build(cloud_.position, scalarField(n, Zero), behindOnly);
+        for (label i = 0; i < n; ++i)
+        {
+            for (label c = behindOnly.offsets[i]; c < behindOnly.offsets[i + 1]; ++c)
+            {
+                const scalar y = behindOnly.distance[c];
+                if (y < 0)
+                {
+                    const vector& nw = behindOnly.normal[c];
+                    cloud_.position[i] -= 2*y*nw;
+                    vHalf[i] -= 2*min(vHalf[i] & nw, scalar(0))*nw;
+                    ++stats_.nReflected;
+                }
+            }
+        }
+    }
     if (periodic_.any())
     {
         #pragma omp parallel for schedule(static)
         for (label i = 0; i < n; ++i)
         {
             periodic_.wrapPoint(cloud_.position[i]);
+        }
+    }
+
+    // A particle out of the domain (or not finite): stop here
+    stats_.outside = -1;
+    if (domain_.valid())
+    {
+        label first = n;
+        #pragma omp parallel for schedule(static) reduction(min:first)
+        for (label i = 0; i < n; ++i)
+        {
+            const point& p = cloud_.position[i];
+            if (!std::isfinite(mag(p)) || !domain_.contains(p))
+            {
+                first = min(first, i);
+            }
+        }
+        if (first < n)
+        {
+            stats_.outside = first;
+            return false;
         }
     }
 
@@ -554,7 +605,8 @@ void Foam::sphModel::step(const scalar dt)
         {
             // the rate at the half step: rhoDot + dt/2 d(rhoDot)/dt
             const scalar rateMid = rate[i] + ab2*(rate[i] - rateOld[i]);
-            rho[i] *= std::exp(dt*rateMid/rho[i]);
+            // at most a factor e per step (the solution corrects the rest)
+            rho[i] *= std::exp(min(max(dt*rateMid/rho[i], scalar(-1)), scalar(1)));
             const scalar ratio = C[i]/rho[i];
             h[i] = dim_ == 1 ? ratio : dim_ == 2 ? std::sqrt(ratio) : std::cbrt(ratio);
         }
@@ -601,6 +653,7 @@ void Foam::sphModel::step(const scalar dt)
     times_.steps += 1;
     times_.iterations += stats_.density.totalIterations;
     times_.particleSteps += n;
+    return true;
 }
 
 

@@ -134,6 +134,11 @@ public:
         scalar meanIterations = 0;
         sphWalls::crossing behindWall;
         label nMirrorSwaps = 0;
+        label nReflected = 0;
+
+        //- A particle that left the domain in the drift (or -1): the step
+        //- stopped there
+        label outside = -1;
     };
 
 
@@ -196,6 +201,14 @@ private:
         //- the particles into the order of the tree (memory locality)
         label stepIndex_;
         label reorderInterval_;
+
+        //- Put particles found behind a gamma wall back (when crossings are
+        //- only warned about)
+        bool reflectCrossings_;
+
+        //- The domain (the background mesh's bounds): a step stops when a
+        //- particle leaves it (or a position is not finite)
+        boundBox domain_;
 
         //- Statistics of the last step
         stepStatistics stats_;
@@ -290,6 +303,8 @@ public:
             }
             void setLastDeltaT(const scalar dt) { lastDeltaT_ = dt; }
             void setStepIndex(const label i) { stepIndex_ = i; }
+            void setReflectCrossings(const bool b) { reflectCrossings_ = b; }
+            void setDomain(const boundBox& bb) { domain_ = bb; }
 
             sphCloud& cloud() { return cloud_; }
             const sphCloud& cloud() const { return cloud_; }
@@ -308,8 +323,10 @@ public:
             //- restart continues the run exactly
             void restart();
 
-            //- Advance by dt (kick-drift-kick, see above)
-            void step(const scalar dt);
+            //- Advance by dt (kick-drift-kick, see above).  False, with the
+            //- step unfinished, when a particle left the domain in the drift
+            //- (statistics().outside)
+            bool step(const scalar dt);
 
             //- Stable step (62): maxCo min_I h_I/(c_I + |v_I|), and the
             //- dissipation's explicit limit

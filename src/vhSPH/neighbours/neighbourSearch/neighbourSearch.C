@@ -148,11 +148,19 @@ void Foam::neighbourSearch::buildTree
     // Morton (Z-order) keys of the positions in their bounding box, 21 bits
     // per direction; ties broken by id, so the order follows from positions
     // and ids alone
-    point lo(x[0]), hi(x[0]);
-    for (label i = 1; i < n; ++i)
+    point lo = point::uniform(GREAT), hi = point::uniform(-GREAT);
+    for (label i = 0; i < n; ++i)
     {
-        lo = min(lo, x[i]);
-        hi = max(hi, x[i]);
+        if (std::isfinite(mag(x[i])))
+        {
+            lo = min(lo, x[i]);
+            hi = max(hi, x[i]);
+        }
+    }
+    if (hi.x() < lo.x())
+    {
+        lo = Zero;
+        hi = Zero;
     }
     const vector span = max(hi - lo, vector::uniform(VSMALL));
     List<std::pair<uint64_t, label>> keys(n);
@@ -162,8 +170,10 @@ void Foam::neighbourSearch::buildTree
         uint64_t c[3] = {0, 0, 0};
         for (direction k = 0; k < dim_; ++k)
         {
-            const scalar s = (x[i][k] - lo[k])/span[k];
-            c[k] = uint64_t(min(max(s, scalar(0)), scalar(1))*2097151.0);
+            scalar s = (x[i][k] - lo[k])/span[k];
+            if (!(s >= 0)) s = 0;       // NaN too: the checks report it
+            if (!(s <= 1)) s = 1;
+            c[k] = uint64_t(s*2097151.0);
         }
         uint64_t key = 0;
         for (int b = 20; b >= 0; --b)
@@ -472,7 +482,7 @@ void Foam::neighbourSearch::build
                 fx[c2] = float(candX[c2] - centre.x());
                 fy[c2] = dim > 1 ? float(candY[c2] - centre.y()) : 0.0f;
                 fz[c2] = dim > 2 ? float(candZ[c2] - centre.z()) : 0.0f;
-                fR2[c2] = float(candR[c2]*candR[c2]);
+                fR2[c2] = float(min(candR[c2]*candR[c2], scalar(1e30)));
             }
 
             for (label k = L.begin; k < L.end; ++k)
@@ -485,7 +495,7 @@ void Foam::neighbourSearch::build
                     float(xi.x() - centre.x()),
                     dim > 1 ? float(xi.y() - centre.y()) : 0.0f,
                     dim > 2 ? float(xi.z() - centre.z()) : 0.0f,
-                    float(radius[i]*radius[i]),
+                    float(min(radius[i]*radius[i], scalar(1e30))),
                     marks.data()
                 );
                 // Keep the marked ones but the particle itself, without

@@ -1,0 +1,139 @@
+#!/bin/bash
+# Guards during the run: a particle behind a wall, a particle leaving the
+# mesh, a time step that collapses, a density that does not converge; each
+# found the step it happens, reported with the particle's id and position,
+# ending the run with a write of the state before it (or a warning when the
+# checks dictionary says so); and the memory check at the start
+. "$(dirname "$0")/lib.sh" "$1"
+
+base="$runDir/base"
+newCase shallowWater/damBreak1DLine "$base"
+setEntry "$base/system/sphSetParticlesDict" dx 0.02
+setEntry "$base/system/controlDict" endTime 0.2
+setEntry "$base/system/controlDict" writeInterval 0.1
+(cd "$base" && runApplication blockMesh && runApplication sphSetParticles) || { fail "set-up"; exit 1; }
+
+# copyOf NAME: a copy of the base case with its initial cloud
+copyOf()
+{
+    rm -rf "$runDir/$1"
+    cp -r "$base" "$runDir/$1"
+    rm -f "$runDir/$1"/log.*
+    echo "$runDir/$1"
+}
+
+# setU CASE INDEX "(ux uy uz)": the velocity of one particle
+setU()
+{
+    /usr/bin/python3 - "$1/0/lagrangian/water/U" "$2" "$3" "$VHSPH_TOP" <<'PY'
+import sys
+sys.path.insert(0, sys.argv[4] + "/tutorials/shallowWater/scripts")
+import vhsphcase
+path, idx, val = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+U = vhsphcase.read_field(path).reshape(-1, 3)
+text = open(path).read()
+head = text[:text.index("// * * * *")]
+body = "\n".join("(%r %r %r)" % tuple(u) for u in U)
+lines = body.split("\n")
+lines[idx] = val
+open(path, "w").write(head + "// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //\n\n%d\n(\n%s\n)\n" % (len(U), "\n".join(lines)))
+PY
+}
+
+# expectFault CASE LABEL PATTERN: the run fails with PATTERN in its message,
+# naming a particle, and leaves the state before the fault as a time
+# directory
+expectFault()
+{
+    local c="$1" label="$2" pattern="$3" rc
+    (cd "$c" && timeout 60 vhSPHFoam > log.vhSPHFoam 2>&1)
+    rc=$?
+    local last=$(cd "$c" && ls -d [0-9]* | sort -g | tail -1)
+    if [ $rc -ne 0 ] && grep -q "FOAM FATAL" "$c/log.vhSPHFoam" \
+        && grep -q -E "$pattern" "$c/log.vhSPHFoam" \
+        && grep -q "Wrote the state before the fault at time $last" "$c/log.vhSPHFoam" \
+        && [ -s "$c/$last/lagrangian/water/positions" ] && [ "$last" != 0 ]
+    then
+        pass "$label: fatal the step it happens, state before it written at t = $last"
+    elif [ $rc -ne 0 ] && grep -q "FOAM FATAL" "$c/log.vhSPHFoam" \
+        && grep -q -E "$pattern" "$c/log.vhSPHFoam" \
+        && grep -q "The state before the fault is the start, time $last, already written" "$c/log.vhSPHFoam"
+    then
+        pass "$label: fatal in the first step, which started from the written t = $last"
+    else
+        fail "$label: exit $rc, last time $last (see $c/log.vhSPHFoam)"
+    fi
+}
+
+# 1. A particle thrown at a gamma wall without its barrier
+c=$(copyOf wallCrossing)
+sed -i 's/type    symmetryPlane;/type    plane;/' "$c/constant/sphWalls"
+setEntry "$c/constant/sphProperties" wallBarrier 0
+setU "$c" 0 "(-40 0 0)"
+expectFault "$c" "wall crossing" "particle\(s\) behind wall 'back'.*particle 0 at \("
+
+# 2. The same as a warning: the run goes on and counts the crossings
+c=$(copyOf wallCrossingWarn)
+sed -i 's/type    symmetryPlane;/type    plane;/' "$c/constant/sphWalls"
+setEntry "$c/constant/sphProperties" wallBarrier 0
+setEntry "$c/constant/sphProperties" checks "{ wallCrossing warn; }"
+setU "$c" 0 "(-8 0 0)"
+(cd "$c" && timeout 60 vhSPHFoam > log.vhSPHFoam 2>&1)
+rc=$?
+crossings=$(grep "wall crossings" "$c/log.vhSPHFoam" | tail -1 | awk '{print $3}')
+if [ $rc -eq 0 ] && grep -q "were behind a gamma wall.*put back" "$c/log.vhSPHFoam" && [ "${crossings:-0}" -gt 0 ]
+then
+    pass "wallCrossing warn: the run goes on, the particle put back and the crossings counted at the writes ($crossings)"
+else
+    fail "wallCrossing warn: exit $rc, crossings '$crossings'"
+fi
+
+# 3. A particle leaving the background mesh (a fixed time step, so the CFL
+# does not stop it first)
+c=$(copyOf outsideMesh)
+setEntry "$c/system/controlDict" adjustTimeStep no
+setEntry "$c/system/controlDict" deltaT 0.001
+setU "$c" 50 "(2000 0 0)"
+expectFault "$c" "particle outside the mesh" "Particle 50 at \(.*left the background mesh"
+
+# 4. A time step that collapses (a particle a million times faster)
+c=$(copyOf dtCollapse)
+setU "$c" 50 "(1e9 0 0)"
+expectFault "$c" "collapsing time step" "time step collapsed"
+
+# 5. Density iterations that do not converge, made fatal: a run to 0.1 s,
+# then a restart with one iteration allowed and a tolerance it cannot reach
+c=$(copyOf density)
+setEntry "$c/system/controlDict" endTime 0.1
+(cd "$c" && vhSPHFoam > log.first 2>&1) || fail "unconverged density: first run"
+setEntry "$c/system/controlDict" endTime 0.2
+setEntry "$c/constant/sphProperties" density "{ tolerance 1e-16; maxIterations 1; }"
+setEntry "$c/constant/sphProperties" checks "{ densityNotConverged fatal; }"
+expectFault "$c" "unconverged density" "did not reach the density tolerance.*particle [0-9]+ at \("
+
+# 6. ... and as the default warning
+c=$(copyOf densityWarn)
+setEntry "$c/constant/sphProperties" density "{ tolerance 1e-16; maxIterations 1; }"
+(cd "$c" && timeout 60 vhSPHFoam > log.vhSPHFoam 2>&1)
+rc=$?
+[ $rc -eq 0 ] && grep -q "did not reach the density tolerance" "$c/log.vhSPHFoam" \
+    && pass "densityNotConverged warns by default and the run goes on" \
+    || fail "densityNotConverged warn: exit $rc"
+
+# 7. Memory: the start states what the cloud needs and stops cleanly when
+# the address space is too small for it (a cloud of about 10^6 particles)
+c="$runDir/memory"
+newCase shallowWater/circularDamWet "$c"
+setEntry "$c/system/sphSetParticlesDict" dx 0.0089
+setEntry "$c/system/controlDict" endTime 0.001
+(cd "$c" && runApplication blockMesh && runApplication sphSetParticles) || fail "memory set-up"
+n=$(sed -n 's/^Wrote \([0-9]*\) particles.*/\1/p' "$c/log.sphSetParticles")
+(cd "$c" && ulimit -v 800000 && timeout 120 vhSPHFoam > log.vhSPHFoam 2>&1)
+rc=$?
+if [ $rc -ne 0 ] && grep -q "Not enough memory for the cloud of $n particles" "$c/log.vhSPHFoam" \
+    && ! ls -d "$c"/0.0* > /dev/null 2>&1
+then
+    pass "memory: a cloud of $n particles in 0.8 GB of address space stops before the first step: $(grep -o 'needs about [0-9.]* MiB and [0-9.]* MiB' "$c/log.vhSPHFoam")"
+else
+    fail "memory: exit $rc (see $c/log.vhSPHFoam)"
+fi
