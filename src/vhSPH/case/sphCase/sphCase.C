@@ -178,7 +178,19 @@ void Foam::sphCase::start()
 {
     sphCloudIO::removeIncomplete(runTime_.path());
 
-    const word timeName(runTime_.timeName());
+    // The start time's directory: OpenFOAM may have written its name with
+    // more digits than its timePrecision finds again (when it raised the
+    // precision to tell close times apart); then take the written name
+    word timeName(runTime_.timeName());
+    if (!isDir(runTime_.path()/timeName))
+    {
+        const instantList times(runTime_.times());
+        const label closest = Time::findClosestTimeIndex(times, runTime_.value());
+        if (closest >= 0 && isDir(runTime_.path()/times[closest].name()))
+        {
+            timeName = times[closest].name();
+        }
+    }
     sphModel& model = *model_;
     sphCloud& cloud = model.cloud();
 
@@ -661,7 +673,7 @@ void Foam::sphCase::writeCloud()
     {
         while (written_.size() > purge)
         {
-            rmDir(runTime_.path()/written_[0]);
+            sphCloudIO::removeTimeDirectory(runTime_.path(), written_[0]);
             written_.remove(0);
         }
     }

@@ -16,6 +16,7 @@
 // Not a number, so never taken for a time directory (and not hidden, so
 // that readDir finds it)
 static const Foam::word tmpPrefix("vhSPH-writing-");
+static const Foam::word removePrefix("vhSPH-removing-");
 
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -539,12 +540,27 @@ void Foam::sphCloudIO::endWrite()
 }
 
 
+void Foam::sphCloudIO::removeTimeDirectory
+(
+    const fileName& casePath,
+    const word& timeName
+)
+{
+    const fileName dir(casePath/timeName);
+    const fileName away(casePath/(removePrefix + timeName));
+    if (isDir(dir) && mv(dir, away))
+    {
+        rmDir(away);
+    }
+}
+
+
 Foam::label Foam::sphCloudIO::removeIncomplete(const fileName& casePath)
 {
     label count = 0;
     for (const fileName& d : readDir(casePath, fileName::DIRECTORY, false))
     {
-        if (d.startsWith(tmpPrefix))
+        if (d.startsWith(tmpPrefix) || d.startsWith(removePrefix))
         {
             WarningInFunction
                 << "Removing " << casePath/d

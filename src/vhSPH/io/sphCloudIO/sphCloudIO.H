@@ -140,6 +140,15 @@ public:
 
             //- Remove temporary directories left by an interrupted run
             static label removeIncomplete(const fileName& casePath);
+
+            //- Remove a time directory: renamed out of the way first (one
+            //- atomic step), then deleted, so a run stopped meanwhile never
+            //- leaves half a time directory
+            static void removeTimeDirectory
+            (
+                const fileName& casePath,
+                const word& timeName
+            );
 };
 
 
