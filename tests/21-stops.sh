@@ -109,10 +109,9 @@ do
     kills=$((kills + 1))
     ls -d "$c"/vhSPH-writing-* > /dev/null 2>&1 && midWrite=$((midWrite + 1))
     checkComplete "$c" > "$c/log.check.$kills" || bad=$((bad + 1))
-    # the restart's time (OpenFOAM may print it with more digits than the
-    # directory name holds)
+    # the time directory the run restarted from
     restartTime=$(sed -n 's/^Restart from the written state at time \([^ ]*\) .*/\1/p' "$c/log.kill.$((kills - 1))")
-    awk -v a="$restartTime" -v b="$before" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(a != "" && d <= 1e-6*(b > 0 ? b : 1)) }' \
+    [ "$restartTime" = "$before" ] \
         || { echo "restart from '$restartTime', last complete '$before'"; bad=$((bad + 1)); }
 done
 if [ $bad -eq 0 ]

@@ -59,6 +59,7 @@ Description
 #include "uniformDimensionedFields.H"
 #include "OSspecific.H"
 #include "sphWalls.H"
+#include "polygonWall.H"
 
 using namespace Foam;
 
@@ -100,20 +101,7 @@ struct region
         {
             return r >= innerRadius && r < radius;
         }
-        // polygon: crossing number
-        bool in = false;
-        const label n = polygon.size();
-        for (label i = 0, j = n - 1; i < n; j = i++)
-        {
-            const point& a = polygon[i];
-            const point& b = polygon[j];
-            if ((a.y() > p.y()) != (b.y() > p.y()))
-            {
-                const scalar xc = a.x() + (p.y() - a.y())*(b.x() - a.x())/(b.y() - a.y());
-                if (p.x() < xc) in = !in;
-            }
-        }
-        return in;
+        return walls::polygon::inside(polygon, p);
     }
 };
 

@@ -121,9 +121,7 @@ def main():
             const_out = min(const["minNeighbours"]) < lo
             checks.append(("constant h leaves that range (minimum %d)" % min(const["minNeighbours"]),
                            const_out, min(const["minNeighbours"])))
-        for name, ok, v in checks:
-            print("%s circularDamDry: %s (%g)" % ("PASS" if ok else "FAIL", name, v))
-        return 0 if all(c[1] for c in checks) else 1
+        return vhsphcase.report_checks("circularDamDry", checks, "%g")
     return 0
 
 

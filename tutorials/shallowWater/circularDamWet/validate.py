@@ -86,9 +86,7 @@ def main():
         checks.append(("mass exact (1e-14), no particle lost",
                        res["massRelChange"] < 1e-14 and len(set(counts)) == 1, res["massRelChange"]))
         checks.append(("no particle beyond the outer wall", rmax <= R2, rmax - R2))
-        for name, ok, v in checks:
-            print("%s circularDamWet: %s (%.3e)" % ("PASS" if ok else "FAIL", name, v))
-        return 0 if all(c[1] for c in checks) else 1
+        return vhsphcase.report_checks("circularDamWet", checks)
     return 0
 
 

@@ -261,9 +261,7 @@ def main():
              and len(set(r["mass"]["particles"])) == 1, r["mass"]["maxRelChange"]),
             ("no wall crossing (x >= 0 at every write)", r["minX"] >= 0, r["minX"]),
         ]
-        for name, ok, value in checks:
-            print("%s damBreak1D: %s (%.3e)" % ("PASS" if ok else "FAIL", name, value))
-        return 0 if all(c[1] for c in checks) else 1
+        return vhsphcase.report_checks("damBreak1D", checks)
     return 0
 
 

@@ -155,3 +155,11 @@ def interpolate(cloud, points, field, dim=2, periodic=None, kernel=None):
         else:
             out.append((w[:, None]*f).sum(axis=0)/s if s > 0 else np.full(f.shape[1], np.nan))
     return np.array(out)
+
+
+def report_checks(name, checks, fmt="%.3e"):
+    """Print PASS/FAIL lines (the ones ./Alltest counts) for a list of
+    (description, ok, value); return the exit status: 0 if all passed."""
+    for text, ok, value in checks:
+        print(("%s %s: %s (" + fmt + ")") % ("PASS" if ok else "FAIL", name, text, value))
+    return 0 if all(ok for _, ok, _ in checks) else 1

@@ -233,9 +233,12 @@ void Foam::sphCase::start()
             initialTotals_.potential = 0;
             initialTotals_.wallContact = 0;
         }
-        Info<< "Restart from the written state at time " << runTime_.timeName()
-            << " (time index " << index << ", last deltaT " << lastDeltaT_
-            << ")" << nl << endl;
+        // (timeName() would round the time to timePrecision digits)
+        char exact[32];
+        std::snprintf(exact, sizeof(exact), "%.17g", t);
+        Info<< "Restart from the written state at time " << timeName
+            << " (t = " << exact << ", time index " << index
+            << ", last deltaT " << lastDeltaT_ << ")" << nl << endl;
     }
     else
     {
@@ -431,6 +434,12 @@ Foam::labelList Foam::sphCase::findCells() const
         );
     }
     const indexedOctree<treeDataCell>& tree = *cellTree_;
+    // the demand-driven addressing of findCellOnFace, made before the threads
+    mesh_.cells();
+    mesh_.cellCells();
+    mesh_.cellCentres();
+    mesh_.faceAreas();
+    mesh_.faceCentres();
 
     #pragma omp parallel for schedule(dynamic, 1024)
     for (label i = 0; i < n; ++i)
@@ -438,9 +447,57 @@ Foam::labelList Foam::sphCase::findCells() const
         if (bb.contains(x[i]))
         {
             cells[i] = tree.findInside(x[i]);
+            if (cells[i] < 0)
+            {
+                cells[i] = findCellOnFace(x[i]);
+            }
         }
     }
     return cells;
+}
+
+
+Foam::label Foam::sphCase::findCellOnFace(const point& p) const
+{
+    // A point on a face (to round-off) is inside neither of the cells the
+    // face-plane test asks about: take the cell with the nearest centre or
+    // one of its neighbours if p is inside it to a tolerance
+    const scalar tolerance = 1e-9*mag(mesh_.bounds().span());
+    const pointIndexHit nearest = cellTree_->findNearest(p, GREAT);
+    if (!nearest.hit())
+    {
+        return -1;
+    }
+    auto insideTo = [&](const label celli)
+    {
+        for (const label facei : mesh_.cells()[celli])
+        {
+            vector normal = mesh_.faceAreas()[facei];
+            normal /= mag(normal) + VSMALL;
+            if (mesh_.faceOwner()[facei] != celli)
+            {
+                normal = -normal;
+            }
+            if (((p - mesh_.faceCentres()[facei]) & normal) > tolerance)
+            {
+                return false;
+            }
+        }
+        return true;
+    };
+    const label celli = nearest.index();
+    if (insideTo(celli))
+    {
+        return celli;
+    }
+    for (const label cellj : mesh_.cellCells()[celli])
+    {
+        if (insideTo(cellj))
+        {
+            return cellj;
+        }
+    }
+    return -1;
 }
 
 

@@ -157,6 +157,9 @@ private:
         //- Cell of each particle (-1 outside the mesh)
         labelList findCells() const;
 
+        //- The cell of a point that lies on a face, to round-off (or -1)
+        label findCellOnFace(const point& p) const;
+
         //- After a step: non-finite values, walls, mesh, density
         void checkStep();
 

@@ -94,16 +94,20 @@ Foam::walls::polygon::polygon
 }
 
 
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+// * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
 
-bool Foam::walls::polygon::inside(const point& p) const
+bool Foam::walls::polygon::inside
+(
+    const UList<point>& polygon,
+    const point& p
+)
 {
     bool in = false;
-    const label n = points_.size();
+    const label n = polygon.size();
     for (label i = 0, j = n - 1; i < n; j = i++)
     {
-        const point& a = points_[i];
-        const point& b = points_[j];
+        const point& a = polygon[i];
+        const point& b = polygon[j];
         if ((a.y() > p.y()) != (b.y() > p.y()))
         {
             const scalar xCross =

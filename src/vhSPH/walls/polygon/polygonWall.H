@@ -62,14 +62,23 @@ class polygon
 
     // Private Member Functions
 
-        //- Whether p is inside the polygon (crossing number)
-        bool inside(const point& p) const;
+        //- Whether p is inside this wall's polygon
+        bool inside(const point& p) const
+        {
+            return inside(points_, p);
+        }
 
 
 public:
 
     //- Runtime type information
     TypeName("polygon");
+
+
+    // Static Functions
+
+        //- Whether p is inside the closed polygon (crossing number, x-y)
+        static bool inside(const UList<point>& polygon, const point& p);
 
 
     // Constructors

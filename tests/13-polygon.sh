@@ -1,0 +1,97 @@
+#!/bin/bash
+# Polygons: a polygon region fills exactly the lattice sites a box or a
+# half-plane test picks; a square polygon wall gives the same motion as the
+# four plane walls it stands for (a column collapsing in a square pond)
+. "$(dirname "$0")/lib.sh" "$1"
+
+base="$runDir/base"
+newCase shallowWater/circularDamWet "$base"
+setEntry "$base/system/controlDict" writeFormat ascii
+setEntry "$base/system/controlDict" writePrecision 17
+setEntry "$base/system/controlDict" endTime 0.3
+setEntry "$base/system/controlDict" writeInterval 0.3
+setEntry "$base/system/sphSetParticlesDict" lattice square
+setEntry "$base/system/sphSetParticlesDict" dx 0.1
+# sites at origin + (k + 1/2) dx = multiples of 0.1, on faces of the 0.1 m mesh
+# on purpose (a point on a face belongs to a cell)
+setEntry "$base/system/sphSetParticlesDict" origin "(0.05 0.05 0)"
+rm -f "$base/constant/sphWalls"
+(cd "$base" && runApplication blockMesh) || { fail "blockMesh"; exit 1; }
+
+# caseFrom NAME REGIONS [WALLS]: a copy of the base with these regions/walls
+caseFrom()
+{
+    local c="$runDir/$1"
+    rm -rf "$c"
+    cp -r "$base" "$c"
+    rm -f "$c"/log.*
+    foamDictionary -entry regions -set "$2" "$c/system/sphSetParticlesDict" > /dev/null
+    if [ -n "${3:-}" ]
+    then
+        cat > "$c/constant/sphWalls" <<EOF
+FoamFile { version 2.0; format ascii; class dictionary; object sphWalls; }
+$3
+EOF
+    fi
+    (cd "$c" && runApplication sphSetParticles) || { fail "sphSetParticles in $1"; return 1; }
+}
+
+square="((-2.02 -2.02 0) (2.02 -2.02 0) (2.02 2.02 0) (-2.02 2.02 0))"
+caseFrom box "{ pond { type box; min (-2.02 -2.02 -1); max (2.02 2.02 1); depth 0.5; } }" || exit 1
+caseFrom polygon "{ pond { type polygon; points $square; depth 0.5; } }" || exit 1
+# a triangle of depth 1 over the square: sites with x, y > 0.05, x + y < 2.12
+caseFrom triangle "{ pond { type polygon; points $square; depth 0.5; }
+    wedge { type polygon; points ((0.05 0.05 0) (2.07 0.05 0) (0.05 2.07 0)); depth 1; } }" || exit 1
+
+pond="((-2.5 -2.5 0) (2.5 -2.5 0) (2.5 2.5 0) (-2.5 2.5 0))"
+fill="{ pond { type polygon; points $pond; depth 0.5; }
+    column { type circle; centre (0.3 -0.2 0); radius 0.6; depth 1; } }"
+caseFrom polygonWall "$fill" "pond { type polygon; points $pond; fluid inside; }" || exit 1
+caseFrom planeWalls "$fill" "
+west  { type plane; point (-2.5 0 0); normal (1 0 0); }
+east  { type plane; point (2.5 0 0); normal (-1 0 0); }
+south { type plane; point (0 -2.5 0); normal (0 1 0); }
+north { type plane; point (0 2.5 0); normal (0 -1 0); }" || exit 1
+for c in polygonWall planeWalls
+do
+    (cd "$runDir/$c" && runApplication vhSPHFoam) || { fail "vhSPHFoam in $c"; exit 1; }
+done
+
+PYTHONPATH="$VHSPH_TOP/tutorials/shallowWater/scripts" /usr/bin/python3 - "$runDir" <<'PY'
+import sys, os
+import numpy as np
+from vhsphcase import Case
+
+run = sys.argv[1]
+def cloud(name, time="0"):
+    return Case(os.path.join(run, name)).cloud(time, ["mass"])
+
+def report(name, ok, value):
+    print("%s 13-polygon: %s (%s)" % ("PASS" if ok else "FAIL", name, value))
+
+box, poly, tri = cloud("box"), cloud("polygon"), cloud("triangle")
+key = lambda x: set(map(tuple, np.round(x[:, :2]/0.05).astype(int)))
+report("a square polygon region fills the same sites as the box",
+       key(box["positions"]) == key(poly["positions"]),
+       "%d and %d particles" % (len(box["positions"]), len(poly["positions"])))
+x = tri["positions"]
+wedge = (x[:, 0] > 0.05) & (x[:, 1] > 0.05) & (x[:, 0] + x[:, 1] < 2.12)
+deep = tri["mass"] > 1.5*tri["mass"].min()     # mass follows the region depth
+report("a triangle region holds exactly the sites inside it",
+       np.array_equal(wedge, deep), "%d sites, %d particles deeper" % (wedge.sum(), deep.sum()))
+
+a, b = Case(os.path.join(run, "polygonWall")), Case(os.path.join(run, "planeWalls"))
+ta, tb = a.times()[-1], b.times()[-1]
+ca, cb = a.cloud(ta, ["origId"]), b.cloud(tb, ["origId"])
+xa = ca["positions"][np.argsort(ca["origId"])]
+xb = cb["positions"][np.argsort(cb["origId"])]
+c0 = Case(os.path.join(run, "polygonWall")).cloud("0", ["origId"])
+x0 = c0["positions"][np.argsort(c0["origId"])]
+moved = np.abs(xa - x0).max() if xa.shape == x0.shape else 0
+report("the column collapsed (largest displacement above 2 dx)", moved > 0.2, "%.3f m" % moved)
+diff = np.abs(xa - xb).max() if xa.shape == xb.shape else np.inf
+report("a square polygon wall moves the fluid as four plane walls do (t = %s, max difference / dx < 1e-6)" % ta,
+       ta == tb and diff < 1e-7, "%.2e m" % diff)
+inside = np.all(np.abs(xa[:, :2]) < 2.5)
+report("no particle left the polygon", inside, "max |x|, |y| %.4f" % np.abs(xa[:, :2]).max())
+PY
