@@ -307,36 +307,53 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
             label iter = 0;
             label count = 0;
 
+            // The distances and masses of the neighbours, once: the
+            // Newton-Raphson sweeps then run over contiguous arrays
+            thread_local std::vector<scalar> nbrR, nbrM;
+            if (label(nbrR.size()) < nNbrs)
+            {
+                nbrR.resize(2*nNbrs);
+                nbrM.resize(2*nNbrs);
+            }
+            scalar* __restrict__ nbrRp = nbrR.data();
+            scalar* __restrict__ nbrMp = nbrM.data();
+            for (label k = 0; k < nNbrs; ++k)
+            {
+                vector d;
+                label g;
+                const label p = neighbour(nbrs[k], xi, x, ghosts, images, d, g);
+                nbrRp[k] = std::sqrt(magSqr(d));
+                nbrMp[k] = m[p];
+            }
+
             for (;;)
             {
                 const scalar invH = 1/hi;
-                const scalar support2 = 4*hi*hi;
 
                 // Sums of m f, m r f' and m r ((d+1) f' + q f'') for S, alpha
-                // and d alpha/dh (eqs. 6, 21), self included
-                scalar sumF = m[i]*f0;
+                // and d alpha/dh (eqs. 6, 21), self included; the kernel is
+                // zero beyond its support, so the sums need no branch
+                scalar sumF = 0;
                 scalar sumRdF = 0;
                 scalar sumD2 = 0;
-                count = 0;
+                scalar inSupport = 0;
+                #pragma omp simd reduction(+:sumF, sumRdF, sumD2, inSupport)
                 for (label k = 0; k < nNbrs; ++k)
                 {
-                    vector d;
-                    label g;
-                    const label p = neighbour(nbrs[k], xi, x, ghosts, images, d, g);
-                    const scalar r2 = magSqr(d);
-                    if (r2 < support2)
-                    {
-                        const scalar r = std::sqrt(r2);
-                        const scalar q = r*invH;
-                        scalar f, df;
-                        Shape::fdf(q, f, df);
-                        const scalar mr = m[p]*r;
-                        sumF += m[p]*f;
-                        sumRdF += mr*df;
-                        sumD2 += mr*((Dim + 1)*df + q*Shape::d2f(q));
-                        ++count;
-                    }
+                    const scalar r = nbrRp[k];
+                    const scalar qr = r*invH;
+                    const scalar q = qr < 2 ? qr : scalar(2);
+                    scalar f, df;
+                    Shape::fdf(q, f, df);
+                    const scalar mk = nbrMp[k];
+                    const scalar mr = mk*r;
+                    sumF += mk*f;
+                    sumRdF += mr*df;
+                    sumD2 += mr*((Dim + 1)*df + q*Shape::d2f(q));
+                    inSupport += qr < 2 ? scalar(1) : scalar(0);
                 }
+                sumF += m[i]*f0;
+                count = label(inSupport);
                 const scalar sigmaHd = Shape::sigma()*K::powDim(invH);
                 S = sigmaHd*sumF;
                 alpha = -sigmaHd*invH*sumRdF;

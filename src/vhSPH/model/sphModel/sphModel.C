@@ -7,7 +7,6 @@
 #include "sphModel.H"
 #include "sphDictionaryChecks.H"
 #include "Pair.H"
-#include <Eigen/Core>
 #include <chrono>
 #include <algorithm>
 #include <cstdint>
@@ -33,24 +32,6 @@ inline double wallClock()
         std::chrono::steady_clock::now().time_since_epoch()
     ).count();
 }
-
-//- The components of a vectorField as one contiguous array
-Eigen::Map<Eigen::ArrayXd> asArray(Foam::vectorField& v)
-{
-    return Eigen::Map<Eigen::ArrayXd>
-    (
-        reinterpret_cast<Foam::scalar*>(v.data()), 3*v.size()
-    );
-}
-
-Eigen::Map<const Eigen::ArrayXd> asArray(const Foam::vectorField& v)
-{
-    return Eigen::Map<const Eigen::ArrayXd>
-    (
-        reinterpret_cast<const Foam::scalar*>(v.cdata()), 3*v.size()
-    );
-}
-
 
 Foam::periodicBox readPeriodic
 (
@@ -153,12 +134,12 @@ Foam::sphModel::sphModel
     dissipationRate_(0),
     lastDeltaT_(0),
     stepIndex_(0),
-    reflectCrossings_(false),
-    domain_(),
     reorderInterval_
     (
         sphDict::getLabelInRangeOrDefault(dict, "reorderInterval", 10, 0, labelMax)
     ),
+    reflectCrossings_(false),
+    domain_(),
     stats_()
 {
     sphDict::checkKeywords

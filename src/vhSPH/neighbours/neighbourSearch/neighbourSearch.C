@@ -7,6 +7,7 @@
 #include "neighbourSearch.H"
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include "SubList.H"
 
 // Number of list chunks (fixed, so that results do not depend on threads)
@@ -69,8 +70,8 @@ Foam::neighbourSearch::neighbourSearch
     periodic_(periodic),
     images_(),
     order_(),
-    root_(0),
     nodes_(),
+    root_(0),
     leaves_(),
     chunks_(),
     nPairs_(0)
@@ -475,7 +476,8 @@ void Foam::neighbourSearch::build
             fy.setSize(nCand);
             fz.setSize(nCand);
             fR2.setSize(nCand);
-            marks.setSize(nCand);
+            marks.setSize(nCand + 8);
+            std::memset(marks.data() + nCand, 0, 8);     // the last word's tail
             keep.setSize(nCand);
             for (label c2 = 0; c2 < nCand; ++c2)
             {
@@ -498,16 +500,24 @@ void Foam::neighbourSearch::build
                     float(min(radius[i]*radius[i], scalar(1e30))),
                     marks.data()
                 );
-                // Keep the marked ones but the particle itself, without
-                // branches
+                // Keep the marked ones but the particle itself, visiting
+                // only the marks: eight at a time, each set bit of the word
+                // one marked candidate
                 label m = 0;
                 label* kept = keep.data();
                 const label* code = candCode.cdata();
                 const unsigned char* mk = marks.cdata();
-                for (label c2 = 0; c2 < nCand; ++c2)
+                for (label c8 = 0; c8 < nCand; c8 += 8)
                 {
-                    kept[m] = code[c2];
-                    m += mk[c2] & (code[c2] != i);
+                    uint64_t word;
+                    std::memcpy(&word, mk + c8, 8);
+                    while (word)
+                    {
+                        const label c2 = c8 + (__builtin_ctzll(word) >> 3);
+                        word &= word - 1;
+                        kept[m] = code[c2];
+                        m += (code[c2] != i);
+                    }
                 }
                 ch.neighbours.append(SubList<label>(keep, m));
                 ch.offsets[k - ch.begin + 1] = ch.neighbours.size();
