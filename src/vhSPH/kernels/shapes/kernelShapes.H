@@ -87,12 +87,10 @@ struct cubicSpline
     //- f'(q)/q, finite at q = 0: -3 + 2.25 q for q < 1
     static inline scalar dfOverQ(const scalar q)
     {
-        if (q < 1)
-        {
-            return -3 + 2.25*q;
-        }
         const scalar a = q < 2 ? 2 - q : 0;
-        return -0.75*a*a/q;
+        const scalar inner = -3 + 2.25*q;
+        const scalar outer = -0.75*a*a/(q > 1 ? q : 1);
+        return q < 1 ? inner : outer;
     }
 
     //- f''(q)
@@ -135,8 +133,7 @@ struct wendlandC2
 
     static inline scalar f(const scalar q)
     {
-        if (q >= 2) return 0;
-        const scalar u = 1 - 0.5*q;
+        const scalar u = q < 2 ? 1 - 0.5*q : 0;     // zero beyond the support
         if (Dim == 1)
         {
             return u*u*u*(1 + 1.5*q);       // (1-q/2)^3 (1 + 3q/2)
@@ -147,8 +144,7 @@ struct wendlandC2
 
     static inline scalar dfOverQ(const scalar q)
     {
-        if (q >= 2) return 0;
-        const scalar u = 1 - 0.5*q;
+        const scalar u = q < 2 ? 1 - 0.5*q : 0;     // zero beyond the support
         if (Dim == 1)
         {
             return -3*u*u;
@@ -163,8 +159,7 @@ struct wendlandC2
 
     static inline scalar d2f(const scalar q)
     {
-        if (q >= 2) return 0;
-        const scalar u = 1 - 0.5*q;
+        const scalar u = q < 2 ? 1 - 0.5*q : 0;     // zero beyond the support
         if (Dim == 1)
         {
             return u*(4.5*q - 3);
@@ -174,13 +169,7 @@ struct wendlandC2
 
     static inline void fdf(const scalar q, scalar& fq, scalar& dfq)
     {
-        if (q >= 2)
-        {
-            fq = 0;
-            dfq = 0;
-            return;
-        }
-        const scalar u = 1 - 0.5*q;
+        const scalar u = q < 2 ? 1 - 0.5*q : 0;     // zero beyond the support
         const scalar u2 = u*u;
         if (Dim == 1)
         {
@@ -215,8 +204,7 @@ struct wendlandC4
 
     static inline scalar f(const scalar q)
     {
-        if (q >= 2) return 0;
-        const scalar u = 1 - 0.5*q;
+        const scalar u = q < 2 ? 1 - 0.5*q : 0;     // zero beyond the support
         const scalar u2 = u*u;
         if (Dim == 1)
         {
@@ -229,8 +217,7 @@ struct wendlandC4
 
     static inline scalar dfOverQ(const scalar q)
     {
-        if (q >= 2) return 0;
-        const scalar u = 1 - 0.5*q;
+        const scalar u = q < 2 ? 1 - 0.5*q : 0;     // zero beyond the support
         const scalar u2 = u*u;
         if (Dim == 1)
         {
@@ -246,8 +233,7 @@ struct wendlandC4
 
     static inline scalar d2f(const scalar q)
     {
-        if (q >= 2) return 0;
-        const scalar u = 1 - 0.5*q;
+        const scalar u = q < 2 ? 1 - 0.5*q : 0;     // zero beyond the support
         const scalar u2 = u*u;
         if (Dim == 1)
         {
@@ -258,13 +244,7 @@ struct wendlandC4
 
     static inline void fdf(const scalar q, scalar& fq, scalar& dfq)
     {
-        if (q >= 2)
-        {
-            fq = 0;
-            dfq = 0;
-            return;
-        }
-        const scalar u = 1 - 0.5*q;
+        const scalar u = q < 2 ? 1 - 0.5*q : 0;     // zero beyond the support
         const scalar u2 = u*u;
         const scalar u4 = u2*u2;
         if (Dim == 1)
