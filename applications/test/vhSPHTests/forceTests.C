@@ -289,4 +289,58 @@ TEST_CASE("constant h gives the plain SPH sum without iterations", "[density]")
 }
 
 
+TEST_CASE("variable-h density near a mirror wall equals the sum over particles and mirror images", "[density]")
+{
+    // Spacing varying four times along the wall (so h does): a particle
+    // with a large h sees the mirror images of wall particles with a small
+    // h beyond their own reach
+    testModel tm
+    (
+        props(2, "cubicSpline", "variable", " periodic { y (0 1.0); }"),
+        "side { type plane; point (0 0 0); normal (1 0 0); boundary mirror; }",
+        vector(0, 0, -9.81)
+    );
+    sphCloud& c = tm.cloud();
+    fillLattice(c, 2, labelVector(8, 20, 1), 0.05, 1000, 0.1);
+    forAll(c.position, i)
+    {
+        const scalar y = c.position[i].y();
+        c.position[i].y() = y + 0.85*std::sin(2*constant::mathematical::twoPi*y)/(2*constant::mathematical::twoPi);
+    }
+    tm().initialise();
+    autoPtr<sphKernel> k = sphKernel::New("cubicSpline", 2);
+    scalar worst = 0;
+    label farImages = 0;
+    forAll(c.position, i)
+    {
+        const scalar hi = c.smoothingLength[i];
+        scalar sum = 0;
+        forAll(c.position, j)
+        {
+            for (const scalar shift : {-1.0, 0.0, 1.0})
+            {
+                const point xj = c.position[j] + vector(0, shift, 0);
+                const point mj(-xj.x(), xj.y(), 0);
+                if (i != j || shift != 0)
+                {
+                    sum += c.mass[j]*k->W(mag(xj - c.position[i]), hi);
+                }
+                const scalar wm = k->W(mag(mj - c.position[i]), hi);
+                sum += c.mass[j]*wm;
+                // an image of a particle farther from the wall than its own
+                // list radius 2h_J(1 + margin)
+                if (wm > 0 && xj.x() >= 2.04*c.smoothingLength[j]) ++farImages;
+            }
+        }
+        sum += c.mass[i]*k->W(0, hi);
+        worst = max(worst, mag(sum - c.density[i]*c.wallGamma[i])/sum);
+    }
+    WARN("mirror wall, h from " << min(c.smoothingLength) << " to "
+        << max(c.smoothingLength) << ": worst relative density residual " << worst
+        << ", images seen beyond their parent's reach " << farImages);
+    CHECK(farImages > 0);
+    CHECK(worst < 1e-12);
+}
+
+
 // ************************************************************************* //

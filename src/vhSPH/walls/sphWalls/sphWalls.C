@@ -144,6 +144,7 @@ void Foam::sphWalls::buildGhosts
 
     label idBase = 0;
     forAll(ids, i) idBase = max(idBase, ids[i] + 1);
+    const scalar maxReach = max(reach);
     const label nW = mirrorWalls.size();
 
     // In parallel blocks of particles, joined in order
@@ -164,7 +165,7 @@ void Foam::sphWalls::buildGhosts
                 tensor J;
                 scalar y;
                 walls_[mirrorWalls[k]].mirror(x[i], g, J, y);
-                if (y >= 0 && y < reach[i])
+                if (y >= 0 && y < maxReach)
                 {
                     bPos[b].append(g);
                     bParent[b].append(i);

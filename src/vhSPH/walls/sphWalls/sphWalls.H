@@ -117,9 +117,11 @@ public:
             vectorField& a
         ) const;
 
-        //- Mirror ghosts of the particles within reach[i] of the walls with
+        //- Mirror ghosts of the particles within reach of the walls with
         //- boundary mirror, and their ids (for the search), from the
-        //- particles' ids
+        //- particles' ids.  The reach is the largest list radius: a ghost
+        //- of J lies at least J's wall distance from every particle, and
+        //- any particle I with a larger radius R_I may see it
         void buildGhosts
         (
             const vectorField& x,
