@@ -1,6 +1,7 @@
 #!/bin/bash
 # Guards during the run: a particle behind a wall, a particle leaving the
-# mesh, a time step that collapses, a density that does not converge; each
+# mesh, a time step that collapses, a density that does not converge,
+# non-finite values; each
 # found the step it happens, reported with the particle's id and position,
 # ending the run with a write of the state before it (or a warning when the
 # checks dictionary says so); and the memory check at the start
@@ -120,7 +121,18 @@ rc=$?
     && pass "densityNotConverged warns by default and the run goes on" \
     || fail "densityNotConverged warn: exit $rc"
 
-# 7. Memory: the start states what the cloud needs and stops cleanly when
+# 7. Non-finite values during the run: a particle thrown at its neighbours
+# at 1e200 m/s makes the quadratic artificial viscosity overflow to Inf (a
+# fixed time step, so the CFL does not stop it first); before that, the
+# finite 1e200 itself must not trip a check or a floating-point trap
+c=$(copyOf nonFinite)
+setEntry "$c/system/controlDict" adjustTimeStep no
+setEntry "$c/system/controlDict" deltaT 0.001
+setEntry "$c/constant/sphProperties" dissipation "{ type artificialViscosity; alpha 0.1; beta 1; }"
+setU "$c" 50 "(-1e200 0 0)"
+expectFault "$c" "non-finite values" "Particle [0-9]+ has a non-finite"
+
+# 8. Memory: the start states what the cloud needs and stops cleanly when
 # the address space is too small for it (a cloud of about 10^6 particles)
 c="$runDir/memory"
 newCase shallowWater/circularDamWet "$c"

@@ -5,10 +5,12 @@
 \*---------------------------------------------------------------------------*/
 
 #include "sphCase.H"
+#include "finiteValues.H"
 #include "sphDictionaryChecks.H"
 #include "uniformDimensionedFields.H"
 #include "OSspecific.H"
 #include "IFstream.H"
+#include "sigFpe.H"
 #include "Random.H"
 #include "mathematicalConstants.H"
 #include <sys/resource.h>
@@ -123,6 +125,16 @@ Foam::sphCase::sphCase(Time& runTime, const fvMesh& mesh)
         outsideMesh_ = readAction(cd, "outsideMesh", "fatal");
         minDeltaTRatio_ =
             sphDict::getInRangeOrDefault(cd, "minDeltaTRatio", 1e-4, 0, 1);
+    }
+
+    // The nonFinite check reports NaN and Inf with the particle and writes
+    // the state before them; a floating-point trap (FOAM_SIGFPE) would end
+    // the run at the first overflow with a stack trace and no write
+    if (sigFpe::active())
+    {
+        sigFpe::unset();
+        Info<< "Floating-point traps off: NaN and Inf are caught by the"
+            << " nonFinite check of constant/sphProperties" << nl << endl;
     }
 
     // Crossings only reported: particles behind a gamma wall are put back
@@ -511,22 +523,30 @@ void Foam::sphCase::checkStep()
     // Non-finite values
     for (label i = 0; i < n; ++i)
     {
-        if
-        (
-            !std::isfinite(mag(cloud.position[i]))
-         || !std::isfinite(mag(cloud.velocity[i]))
-         || !std::isfinite(mag(cloud.acceleration[i]))
-         || !std::isfinite(cloud.density[i])
-         || !(cloud.density[i] > 0)
-         || !std::isfinite(cloud.pressure[i])
-        )
+        wordList bad;
+        if (!isFiniteValue(cloud.position[i])) bad.append("position");
+        if (!isFiniteValue(cloud.velocity[i])) bad.append("U");
+        if (!isFiniteValue(cloud.acceleration[i])) bad.append("acceleration");
+        if (!isFiniteValue(cloud.density[i]) || !(cloud.density[i] > 0))
         {
+            bad.append("rho");
+        }
+        if (!isFiniteValue(cloud.pressure[i])) bad.append("p");
+        if (bad.size())
+        {
+            std::string fields;
+            forAll(bad, k)
+            {
+                fields += (k ? ", " : "") + bad[k];
+            }
             OStringStream os;
             os  << "Particle " << cloud.id[i] << " has a non-finite or"
-                << " non-positive value at time " << runTime_.timeName()
-                << ": position " << cloud.position[i]
+                << " non-positive value of " << fields.c_str() << " at time "
+                << runTime_.timeName() << ": position " << cloud.position[i]
                 << ", U " << cloud.velocity[i]
-                << ", rho " << cloud.density[i];
+                << ", acceleration " << cloud.acceleration[i]
+                << ", rho " << cloud.density[i]
+                << ", p " << cloud.pressure[i];
             fault(nonFinite_, os.str());
             break;
         }
@@ -851,17 +871,31 @@ void Foam::sphCase::evolve()
     {
         const sphCloud& cloud = model_->cloud();
         const label i = model_->statistics().outside;
+        const bool finite = isFiniteValue(cloud.position[i]);
         OStringStream os;
-        os  << "Particle " << cloud.id[i] << " at " << cloud.position[i]
-            << " left the background mesh (bounds " << mesh_.bounds()
-            << ") at time " << runTime_.timeName()
-            << "; enlarge the mesh or add a wall";
-        fault(outsideMesh_, os.str());
-        if (outsideMesh_ == checkAction::warn)
+        if (finite)
+        {
+            os  << "Particle " << cloud.id[i] << " at " << cloud.position[i]
+                << " left the background mesh (bounds " << mesh_.bounds()
+                << ") at time " << runTime_.timeName()
+                << "; enlarge the mesh or add a wall";
+        }
+        else
+        {
+            os  << "Particle " << cloud.id[i] << " has a non-finite position "
+                << cloud.position[i] << " at time " << runTime_.timeName()
+                << " (U " << cloud.velocity[i] << "): the forces of the last"
+                << " step were not finite; reduce maxCo or deltaT, or look at"
+                << " the initial velocities and the dissipation";
+        }
+        const checkAction action = finite ? outsideMesh_ : nonFinite_;
+        fault(action, os.str());
+        if (action == checkAction::warn)
         {
             FatalErrorInFunction
                 << os.str().c_str() << nl << "    A particle outside the"
-                << " mesh cannot be written; the run cannot go on"
+                << " mesh or not finite cannot be written; the run cannot"
+                << " go on"
                 << nl << exit(FatalError);
         }
     }

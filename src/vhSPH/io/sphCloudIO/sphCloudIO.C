@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "sphCloudIO.H"
+#include "finiteValues.H"
 #include "IOField.H"
 #include "IFstream.H"
 #include "OFstream.H"
@@ -86,7 +87,7 @@ bool readOptionalField
     }
     for (const Type& v : fld)
     {
-        if (!std::isfinite(mag(v)))
+        if (!isFiniteValue(v))
         {
             FatalErrorInFunction
                 << "Field " << file << " holds a value that is not finite ("
@@ -192,7 +193,7 @@ Foam::sphCloudIO::contents Foam::sphCloudIO::read
                 point p;
                 label celli;
                 is >> p >> celli;
-                if (!is.good() || !std::isfinite(mag(p)))
+                if (!is.good() || !isFiniteValue(p))
                 {
                     break;
                 }

@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "sphModel.H"
+#include "finiteValues.H"
 #include "sphDictionaryChecks.H"
 #include "Pair.H"
 #include <chrono>
@@ -560,7 +561,7 @@ bool Foam::sphModel::step(const scalar dt)
         for (label i = 0; i < n; ++i)
         {
             const point& p = cloud_.position[i];
-            if (!std::isfinite(mag(p)) || !domain_.contains(p))
+            if (!isFiniteValue(p) || !domain_.contains(p))
             {
                 first = min(first, i);
             }

@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "neighbourSearch.H"
+#include "finiteValues.H"
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
@@ -152,7 +153,7 @@ void Foam::neighbourSearch::buildTree
     point lo = point::uniform(GREAT), hi = point::uniform(-GREAT);
     for (label i = 0; i < n; ++i)
     {
-        if (std::isfinite(mag(x[i])))
+        if (isFiniteValue(x[i]))
         {
             lo = min(lo, x[i]);
             hi = max(hi, x[i]);
