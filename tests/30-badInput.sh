@@ -286,6 +286,15 @@ badRun "sphProperties: wallCorrection exakt (unknown)" vhSPHFoam sphProperties w
 newMistake "$b1"; setEntry "$props" wallCorrection paperFit
 badRun "sphProperties: wallCorrection paperFit in 1-D" vhSPHFoam sphProperties wallCorrection
 
+newMistake "$b1"; setEntry "$props" meshFields "(depht U)"
+badRun "sphProperties: meshFields (depht U) (unknown field)" vhSPHFoam sphProperties "meshFields.*depht|depht.*meshFields"
+
+newMistake "$b1"; setEntry "$props" meshFields depth
+badRun "sphProperties: meshFields depth (a word, not a list)" vhSPHFoam sphProperties meshFields
+
+newMistake "$b1"; setEntry "$props" meshFields "(U U)"
+badRun "sphProperties: meshFields (U U) (listed twice)" vhSPHFoam sphProperties meshFields
+
 newMistake "$b1"; setEntry "$props" density/tolerance 0
 badRun "sphProperties: density tolerance 0" vhSPHFoam sphProperties tolerance
 

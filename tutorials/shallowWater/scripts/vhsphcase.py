@@ -57,6 +57,27 @@ def read_field(path):
     return np.array(inner.split(), dtype=float)
 
 
+def read_internal_field(path):
+    """The internalField of a volScalarField/volVectorField (ASCII or
+    binary) as a numpy array; None for a uniform field."""
+    with open(path, "rb") as f:
+        raw = f.read()
+    head_end = raw.find(b"}", raw.find(b"FoamFile"))
+    binary = re.search(rb"format\s+binary", raw[:head_end]) is not None
+    start = raw.find(b"internalField", head_end)
+    m = re.compile(rb"nonuniform\s+List<(scalar|vector)>\s*(\d+)\s*\(").search(raw, start)
+    if not m:
+        return None
+    width = 3 if m.group(1) == b"vector" else 1
+    n = int(m.group(2))
+    if binary:
+        a = np.frombuffer(raw, dtype="<f8", count=n*width, offset=m.end())
+    else:
+        end = raw.find(b"\n)", m.end())
+        a = np.array(raw[m.end():end].decode().replace("(", " ").replace(")", " ").split(), dtype=float)
+    return a.reshape(n, 3) if width == 3 else a
+
+
 def read_positions(path):
     with open(path) as f:
         text = _body(f.read())

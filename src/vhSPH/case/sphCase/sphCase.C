@@ -75,6 +75,7 @@ Foam::sphCase::sphCase(Time& runTime, const fvMesh& mesh)
     model_(),
     registration_(),
     io_(mesh, cloudName_),
+    meshFields_(),
     adjustTimeStep_(false),
     maxCo_(0.3),
     maxDeltaT_(GREAT),
@@ -108,6 +109,10 @@ Foam::sphCase::sphCase(Time& runTime, const fvMesh& mesh)
         new sphModel(properties_, g_, wallsDict_, mesh.bounds(), &mesh)
     );
     registration_.reset(new sphModelObject(mesh, cloudName_, *model_));
+    meshFields_.reset
+    (
+        new sphMeshFields(mesh, properties_, model_->eos().isShallowWater())
+    );
 
     // Checks
     if (properties_.found("checks", keyType::LITERAL))
@@ -737,6 +742,8 @@ void Foam::sphCase::writeCloud()
     state.add("wallCrossings", wallCrossings_);
     state.add("nParticles", cloud.size());
     io_.writeDictionary("uniform", "vhSPHState", state);
+
+    meshFields_->write(model, io_);
 
     io_.endWrite();
 

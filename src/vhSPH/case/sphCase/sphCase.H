@@ -43,6 +43,7 @@ SourceFiles
 
 #include "sphModel.H"
 #include "sphCloudIO.H"
+#include "sphMeshFields.H"
 #include "fvMesh.H"
 #include "IOdictionary.H"
 #include "clockTime.H"
@@ -94,6 +95,9 @@ private:
 
         //- Reading and writing the cloud
         sphCloudIO io_;
+
+        //- Fields on the background mesh at write times (meshFields)
+        autoPtr<sphMeshFields> meshFields_;
 
         //- Time-step controls
         bool adjustTimeStep_;

@@ -487,6 +487,19 @@ void Foam::sphCloudIO::writeDictionary
 }
 
 
+void Foam::sphCloudIO::writeObject(const regIOobject& obj)
+{
+    autoPtr<OFstream> osPtr
+    (
+        openFile(fileName::null, obj.name(), obj.type(), writeFormat_)
+    );
+    OFstream& os = *osPtr;
+    obj.writeData(os);
+    IOobject::writeEndDivider(os);
+    checkStream(os);
+}
+
+
 void Foam::sphCloudIO::endWrite()
 {
     const fileName final(mesh_.time().path()/writeTimeName_);
@@ -532,6 +545,12 @@ void Foam::sphCloudIO::endWrite()
                     }
                 }
             }
+        }
+        // Mesh fields at the top of the directory
+        for (const fileName& f : readDir(writeDir_, fileName::FILE))
+        {
+            rm(final/f);
+            mv(writeDir_/f, final/f);
         }
         rmDir(writeDir_);
     }

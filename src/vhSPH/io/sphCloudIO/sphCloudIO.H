@@ -135,6 +135,10 @@ public:
                 const dictionary& dict
             );
 
+            //- An object of the mesh (a volField) at the top of the time
+            //- directory, in the write format
+            void writeObject(const regIOobject& obj);
+
             //- Rename the temporary directory into place
             void endWrite();
 

@@ -150,7 +150,7 @@ Foam::sphModel::sphModel
             "cloudName", "nDimensions", "kernel", "wallCorrection",
             "smoothingLength", "hRatio", "density", "neighbourMargin",
             "equationOfState", "dissipation", "periodic", "checks",
-            "wallBarrier", "reorderInterval"
+            "wallBarrier", "reorderInterval", "meshFields"
         }
     );
 

@@ -251,6 +251,47 @@ Foam::label Foam::sphWalls::reflectBehindMirrors
 }
 
 
+Foam::boolList Foam::sphWalls::outside(const vectorField& x) const
+{
+    boolList result(x.size(), false);
+    const scalarField noReach(x.size(), Zero);
+    forAll(walls_, w)
+    {
+        const sphWall& wall = walls_[w];
+        if (wall.isMirror() || wall.ghostMirror())
+        {
+            const Pair<vector> mp(wall.mirrorPlane());
+            forAll(x, i)
+            {
+                scalar y;
+                if (wall.isMirror())
+                {
+                    y = (x[i] - mp.first()) & mp.second();
+                }
+                else
+                {
+                    point g;
+                    tensor J;
+                    wall.mirror(x[i], g, J, y);
+                }
+                if (y < 0) result[i] = true;
+            }
+        }
+        else
+        {
+            // with no reach, the contacts are the points behind the wall
+            DynamicList<sphWall::contact> behindWall;
+            wall.contacts(x, noReach, behindWall);
+            for (const sphWall::contact& c : behindWall)
+            {
+                if (c.distance < 0) result[c.particle] = true;
+            }
+        }
+    }
+    return result;
+}
+
+
 Foam::sphWalls::crossing Foam::sphWalls::behind
 (
     const wallContacts& contacts,

@@ -108,6 +108,9 @@ public:
         //- The symmetry planes (point, unit normal)
         List<Pair<vector>> mirrors() const;
 
+        //- Whether each point lies behind some wall (outside the fluid)
+        boolList outside(const vectorField& x) const;
+
         //- Put particles behind a mirror wall (symmetry plane or boundary
         //- mirror) back: x -> G(x), and v, a -> dG/dx v, a; their number
         label reflectBehindMirrors
