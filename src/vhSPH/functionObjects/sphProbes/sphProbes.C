@@ -6,6 +6,7 @@
 
 #include "sphProbes.H"
 #include "sphModelObject.H"
+#include "sphPointInterpolation.H"
 #include "sphDictionaryChecks.H"
 #include "Time.H"
 #include "addToRunTimeSelectionTable.H"
@@ -53,11 +54,12 @@ bool Foam::functionObjects::sphProbes::read(const dictionary& dict)
     fields_ = dict.get<wordList>("fields");
     for (const word& f : fields_)
     {
-        if (!wordList({"depth", "rho", "p", "U", "smoothingLength"}).found(f))
+        if (!sphPointInterpolation::names.found(f))
         {
             sphDict::badValue
             (
-                dict, "fields", "names among depth rho p U smoothingLength", f
+                dict, "fields",
+                "names among depth rho p U smoothingLength volumeFraction", f
             );
         }
     }
@@ -103,56 +105,7 @@ bool Foam::functionObjects::sphProbes::write()
         return false;
     }
     const sphModel& model = objPtr->model();
-    const sphCloud& cloud = model.cloud();
-    const sphKernel& kernel = model.kernel();
-    const List<imageTransform>& images = model.search().images();
-    const label dim = model.dim();
-    const scalar rhoW = model.eos().referenceDensity();
-
-    // Sums over particles and images at each probe
-    scalarField wSum(probes_.size(), Zero);
-    HashTable<scalarField> scalarSums;
-    HashTable<vectorField> vectorSums;
-    for (const word& f : fields_)
-    {
-        if (f == "U") vectorSums.insert(f, vectorField(probes_.size(), Zero));
-        else scalarSums.insert(f, scalarField(probes_.size(), Zero));
-    }
-
-    forAll(probes_, pi)
-    {
-        const point& p = probes_[pi];
-        forAll(cloud.position, j)
-        {
-            const scalar h = cloud.smoothingLength[j];
-            for (const imageTransform& T : images)
-            {
-                vector d = T.apply(cloud.position[j]) - p;
-                for (label k = dim; k < 3; ++k) d[k] = 0;
-                const scalar r = mag(d);
-                if (r >= 2*h)
-                {
-                    continue;
-                }
-                const scalar w = cloud.mass[j]/cloud.density[j]*kernel.W(r, h);
-                wSum[pi] += w;
-                forAllIters(scalarSums, iter)
-                {
-                    const word& f = iter.key();
-                    const scalar value =
-                        f == "depth" ? cloud.density[j]/rhoW
-                      : f == "rho" ? cloud.density[j]
-                      : f == "p" ? cloud.pressure[j]
-                      : cloud.smoothingLength[j];
-                    iter.val()[pi] += w*value;
-                }
-                forAllIters(vectorSums, iter)
-                {
-                    iter.val()[pi] += w*T.applyVector(cloud.velocity[j]);
-                }
-            }
-        }
-    }
+    const sphPointInterpolation values(model, probes_);
 
     // Files, opened on first use
     for (const word& f : fields_)
@@ -182,17 +135,19 @@ bool Foam::functionObjects::sphProbes::write()
         }
         OFstream& os = *files_[f];
         os  << time().timeOutputValue();
-        forAll(probes_, pi)
+        if (f == "U")
         {
-            const scalar wsum = wSum[pi];
-            if (f == "U")
+            forAll(probes_, pi)
             {
-                os << tab
-                    << (wsum > 0 ? vectorSums[f][pi]/wsum : vector(Zero));
+                os << tab << values.velocity[pi];
             }
-            else
+        }
+        else
+        {
+            const scalarField v(values.scalarValues(f, model));
+            forAll(probes_, pi)
             {
-                os << tab << (wsum > 0 ? scalarSums[f][pi]/wsum : scalar(0));
+                os << tab << v[pi];
             }
         }
         os << endl;

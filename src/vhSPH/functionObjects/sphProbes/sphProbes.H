@@ -11,8 +11,9 @@ Description
     OpenFOAM's probes write them: postProcessing/<name>/<startTime>/<field>,
     one column per probe.  The value at x is the Shepard-normalised SPH sum
         f(x) = sum_J V_J f_J W(x - x_J, h_J) / sum_J V_J W(x - x_J, h_J),
-    V_J = m_J/rho_J, over the particles and their periodic and mirror
-    images.
+    V_J = m_J/rho_J, over the particles, their periodic and symmetry images
+    and their mirror ghosts (sphPointInterpolation); 0 where no particle
+    reaches and behind a wall.
 
     \verbatim
     functions
@@ -22,7 +23,8 @@ Description
             type            sphProbes;
             cloud           water;          // default: cloudName of sphProperties
             probeLocations  ((2 0.5 0));
-            fields          (depth U);      // depth, rho, p, U, smoothingLength
+            fields          (depth U);      // depth, rho, p, U, smoothingLength,
+                                            // volumeFraction
             writeControl    timeStep;
             writeInterval   1;
         }

@@ -61,10 +61,6 @@ class sphMeshFields
 
 public:
 
-    //- The fields that can be written
-    static const wordList names;
-
-
     // Constructors
 
         //- From the meshFields entry of dict (constant/sphProperties)
