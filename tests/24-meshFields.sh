@@ -6,7 +6,7 @@
 # periodic sides (about 1 up to them, 0 behind the plane)
 . "$(dirname "$0")/lib.sh" "$1"
 
-# 1. The wet dam: depth, U and volumeFraction on the 52 x 52 mesh
+# 1. The wet dam: depth, U and volumeFraction on the tutorial's mesh
 c="$runDir/wet"
 newCase shallowWater/circularDamWet "$c"
 setEntry "$c/system/sphSetParticlesDict" dx 0.05
@@ -42,11 +42,9 @@ frac = v.read_internal_field(t + "volumeFraction")
 vol = v.read_internal_field(t + "V")
 cloud = c + "/0.2/lagrangian/water/"
 mass = v.read_field(cloud + "mass")
-# the mesh: 52 x 52 cells over [-5.2, 5.2]^2, 0.1 thick (blockMeshDict)
-n = int(round(np.sqrt(depth.size)))
-xc = -5.2 + (np.arange(n) + 0.5)*10.4/n
-X, Y = np.meshgrid(xc, xc)
-r = np.hypot(X, Y).ravel()
+# the mesh: one block over [-5.2, 5.2]^2, 0.1 thick (blockMeshDict)
+centres, n = v.block_cell_centres(c)
+r = np.hypot(centres[:, 0], centres[:, 1])
 thickness = 0.1
 water = mass.sum()/1000.0          # m^3: sum m / rhoW
 onMesh = (depth*vol/thickness).sum()

@@ -52,6 +52,21 @@ def main():
         res["max"].append(e["max"])
         res["L1disturbed"].append(ed["L1"])
 
+    # The depth on the background mesh (meshFields), where it was written:
+    # L1 over the cells inside the pond, away from the wall's cells
+    centres, _ = vhsphcase.block_cell_centres(a.case)
+    rc = np.hypot(centres[:, 0], centres[:, 1])
+    pond = rc < R2 - 0.2
+    meshDepths = []
+    for t, dref in zip(TIMES, d_refs):
+        name = min(case.times(), key=lambda s: abs(float(s) - t))
+        path = os.path.join(a.case, name, "depth")
+        d = vhsphcase.read_internal_field(path) if os.path.isfile(path) else None
+        meshDepths.append(d)
+        if d is not None:
+            ref = np.interp(rc[pond], r_ref, dref)
+            res.setdefault("meshL1", []).append(float(np.mean(np.abs(d[pond] - ref))/D2))
+
     masses, counts, rmax = [], [], 0.0
     for tn in case.times():
         c = case.cloud(tn, ["mass"])
@@ -66,6 +81,10 @@ def main():
     for t, l1, l1d, mx in zip(TIMES, res["L1"], res["L1disturbed"], res["max"]):
         print("  t = %.1f s: depth L1 %.3e of the outer depth (%.3e within the disturbed region), max %.3e"
               % (t, l1, l1d, mx))
+    if "meshL1" in res:
+        print("  depth on the mesh (%d cells in the pond): L1 %s of the outer depth at t = %s s"
+              % (pond.sum(), " ".join("%.3e" % e for e in res["meshL1"]),
+                 " ".join("%g" % t for t in TIMES)))
     print("  mass: max rel. change %.3e; particles %d..%d; largest radius %.6f m (wall at %g)"
           % (res["massRelChange"], min(counts), max(counts), rmax, R2))
     with open(os.path.join(a.case, "validation.json"), "w") as f:
@@ -80,12 +99,20 @@ def main():
                              "circularDamWet: top view, depth (paper Figs. 12-13)", extent=3.5,
                              vmin=0.35, vmax=0.7)
 
+        if all(d is not None for d in meshDepths):
+            circularDam.plot_mesh_top(centres, meshDepths, TIMES, os.path.join(a.case, "meshDepth.png"),
+                                      "circularDamWet: depth on the background mesh (meshFields)",
+                                      extent=3.5, vmin=0.35, vmax=0.7)
+
     if a.check:
         checks = [("depth L1 at t = %.1f s below 3%% of the outer depth" % t, l1 < 0.03, l1)
                   for t, l1 in zip(TIMES, res["L1"])]
         checks.append(("mass exact (1e-14), no particle lost",
                        res["massRelChange"] < 1e-14 and len(set(counts)) == 1, res["massRelChange"]))
         checks.append(("no particle beyond the outer wall", rmax <= R2, rmax - R2))
+        for t, l1 in zip(TIMES, res.get("meshL1", [])):
+            checks.append(("depth on the mesh: L1 at t = %.1f s below 3%% of the outer depth" % t,
+                           l1 < 0.03, l1))
         return vhsphcase.report_checks("circularDamWet", checks)
     return 0
 

@@ -97,6 +97,32 @@ def plot_top(clouds, times, path, title, field="depth", extent=None, vmax=None, 
     plt.close(fig)
 
 
+def plot_mesh_top(centres, fields, times, path, title, extent=None, vmin=None, vmax=None):
+    """Top views of a field on a uniform 2-D background mesh."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    xs = np.unique(centres[:, 0])
+    ys = np.unique(centres[:, 1])
+    nc = len(times)
+    fig, axes = plt.subplots(1, nc, figsize=(2.8*nc, 3.2), squeeze=False)
+    for j, (f, t) in enumerate(zip(fields, times)):
+        ax = axes[0, j]
+        im = ax.pcolormesh(xs, ys, f.reshape(len(ys), len(xs)), cmap="viridis",
+                           vmin=vmin, vmax=vmax, shading="nearest")
+        ax.set_aspect("equal")
+        if extent:
+            ax.set_xlim(-extent, extent)
+            ax.set_ylim(-extent, extent)
+        ax.set_xticks([])
+        ax.set_yticks([])
+        ax.set_title("t = %g s" % t, fontsize=8)
+    fig.colorbar(im, ax=axes, shrink=0.8, label="depth")
+    fig.suptitle(title)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def cloud_at(case, t, fields):
     """The cloud at the written time nearest t."""
     times = case.times()

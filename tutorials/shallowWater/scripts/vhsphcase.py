@@ -78,6 +78,21 @@ def read_internal_field(path):
     return a.reshape(n, 3) if width == 3 else a
 
 
+def block_cell_centres(case_path):
+    """Cell centres of a single-block, uniformly graded blockMesh (the
+    tutorials' background meshes), in OpenFOAM's cell order (x fastest)."""
+    with open(os.path.join(case_path, "system", "blockMeshDict")) as f:
+        text = re.sub(r"//.*", "", f.read())
+    verts = re.search(r"vertices\s*\((.*?)\n\s*\)\s*;", text, re.S).group(1)
+    pts = np.array(re.findall(r"\(\s*([-\d.eE+]+)\s+([-\d.eE+]+)\s+([-\d.eE+]+)\s*\)", verts), dtype=float)
+    m = re.search(r"hex\s*\([\d\s]+\)\s*\(\s*(\d+)\s+(\d+)\s+(\d+)\s*\)", text)
+    n = [int(m.group(k)) for k in (1, 2, 3)]
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    axes = [lo[k] + (np.arange(n[k]) + 0.5)*(hi[k] - lo[k])/n[k] for k in range(3)]
+    Z, Y, X = np.meshgrid(axes[2], axes[1], axes[0], indexing="ij")
+    return np.column_stack([X.ravel(), Y.ravel(), Z.ravel()]), n
+
+
 def read_positions(path):
     with open(path) as f:
         text = _body(f.read())
