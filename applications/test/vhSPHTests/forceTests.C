@@ -266,6 +266,57 @@ TEST_CASE("neighbour lists equal brute force for varying radii, periodic images 
 }
 
 
+TEST_CASE("lists for the points from firstListed on equal those of the full build", "[neighbours]")
+{
+    Random rnd(7);
+    const label n = 600;
+    vectorField x(n, Zero);
+    scalarField R(n);
+    labelList ids(n);
+    for (label i = 0; i < n; ++i)
+    {
+        x[i] = vector(rnd.sample01<scalar>(), rnd.sample01<scalar>(), 0);
+        R[i] = i < n/2 ? 0.03*(1 + 4*x[i].x()) : 0;     // queries: radius 0
+        ids[i] = i;
+    }
+    periodicBox box;
+    box.length[1] = 1;
+    auto listsOf = [&](const label firstListed)
+    {
+        neighbourSearch search(2, box, List<Pair<vector>>(), 8);
+        search.build(x, R, ids, firstListed);
+        List<labelList> lists(n);
+        search.forAllParticles
+        (
+            [&](const label i, const label* nb, const label nn)
+            {
+                lists[i] = labelList(SubList<label>(UList<label>(const_cast<label*>(nb), nn), nn));
+            }
+        );
+        return lists;
+    };
+    const List<labelList> full(listsOf(0));
+    const List<labelList> part(listsOf(n/2));
+    label differ = 0, emptyNotEmpty = 0, queryPairs = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        if (i < n/2)
+        {
+            if (part[i].size()) ++emptyNotEmpty;
+        }
+        else
+        {
+            queryPairs += full[i].size();
+            if (part[i] != full[i]) ++differ;
+        }
+    }
+    INFO("query pairs " << queryPairs);
+    CHECK(queryPairs > n);
+    CHECK(differ == 0);
+    CHECK(emptyNotEmpty == 0);
+}
+
+
 TEST_CASE("constant h gives the plain SPH sum without iterations", "[density]")
 {
     testModel tm(props(2, "cubicSpline", "constant"), "", vector(0, 0, -9.81));

@@ -70,7 +70,7 @@ Foam::sphPointInterpolation::sphPointInterpolation
         ids[nP + nG + k] = idBase + k;
     }
     neighbourSearch search(dim, model.periodic(), model.walls().mirrors());
-    search.build(x, radius, ids);
+    search.build(x, radius, ids, nP + nG);     // lists for the points only
     const List<imageTransform>& images = search.images();
 
     // Points behind a wall hold no fluid (and would show its images)

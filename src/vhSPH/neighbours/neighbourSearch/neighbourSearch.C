@@ -308,7 +308,8 @@ void Foam::neighbourSearch::build
 (
     const vectorField& x,
     const scalarField& radius,
-    const labelUList& ids
+    const labelUList& ids,
+    const label firstListed
 )
 {
     const label n = x.size();
@@ -389,6 +390,21 @@ void Foam::neighbourSearch::build
         for (label leafi = leafBegin; leafi < leafEnd; ++leafi)
         {
             const node& L = nodes[leaves_[leafi]];
+
+            // A leaf with nothing to list: empty lists, no candidates
+            bool listed = false;
+            for (label k = L.begin; k < L.end && !listed; ++k)
+            {
+                listed = order[k] >= firstListed;
+            }
+            if (!listed)
+            {
+                for (label k = L.begin; k < L.end; ++k)
+                {
+                    ch.offsets[k - ch.begin + 1] = ch.neighbours.size();
+                }
+                continue;
+            }
 
             candCode.clear();
             candX.clear();
@@ -491,6 +507,11 @@ void Foam::neighbourSearch::build
             for (label k = L.begin; k < L.end; ++k)
             {
                 const label i = order[k];
+                if (i < firstListed)
+                {
+                    ch.offsets[k - ch.begin + 1] = ch.neighbours.size();
+                    continue;
+                }
                 const point& xi = x[i];
                 markCandidates
                 (

@@ -242,12 +242,15 @@ public:
     // Member Functions
 
         //- Build the tree and the lists for positions x, search radii and
-        //- particle ids (for a unique order)
+        //- particle ids (for a unique order).  Only the points from
+        //- firstListed on get lists (the others are found, but list nothing
+        //- themselves): for queries at points among the particles.
         void build
         (
             const vectorField& x,
             const scalarField& radius,
-            const labelUList& ids
+            const labelUList& ids,
+            const label firstListed = 0
         );
 
         //- Particle index at each tree position
