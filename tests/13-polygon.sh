@@ -1,7 +1,8 @@
 #!/bin/bash
 # Polygons: a polygon region fills exactly the lattice sites a box or a
-# half-plane test picks; a square polygon wall gives the same motion as the
-# four plane walls it stands for (a column collapsing in a square pond)
+# half-plane test picks; a square polygon wall, and a polyline round three
+# sides of it with a plane for the fourth, give the same motion as the four
+# plane walls they stand for (a column collapsing in a square pond)
 . "$(dirname "$0")/lib.sh" "$1"
 
 base="$runDir/base"
@@ -52,7 +53,10 @@ west  { type plane; point (-2.5 0 0); normal (1 0 0); }
 east  { type plane; point (2.5 0 0); normal (-1 0 0); }
 south { type plane; point (0 -2.5 0); normal (0 1 0); }
 north { type plane; point (0 2.5 0); normal (0 -1 0); }" || exit 1
-for c in polygonWall planeWalls
+caseFrom polylineWall "$fill" "
+tank  { type polyline; points ((-2.5 2.5 0) (-2.5 -2.5 0) (2.5 -2.5 0) (2.5 2.5 0)); fluid left; }
+north { type plane; point (0 2.5 0); normal (0 -1 0); }" || exit 1
+for c in polygonWall planeWalls polylineWall
 do
     (cd "$runDir/$c" && runApplication vhSPHFoam) || { fail "vhSPHFoam in $c"; exit 1; }
 done
@@ -92,6 +96,13 @@ report("the column collapsed (largest displacement above 2 dx)", moved > 0.2, "%
 diff = np.abs(xa - xb).max() if xa.shape == xb.shape else np.inf
 report("a square polygon wall moves the fluid as four plane walls do (t = %s, max difference / dx < 1e-6)" % ta,
        ta == tb and diff < 1e-7, "%.2e m" % diff)
+cc = Case(os.path.join(run, "polylineWall"))
+tc = cc.times()[-1]
+ccl = cc.cloud(tc, ["origId"])
+xc = ccl["positions"][np.argsort(ccl["origId"])]
+diff = np.abs(xc - xb).max() if xc.shape == xb.shape else np.inf
+report("a polyline round three sides and a plane move the fluid as four plane walls do (t = %s, max difference / dx < 1e-6)" % tc,
+       tc == tb and diff < 1e-7, "%.2e m" % diff)
 inside = np.all(np.abs(xa[:, :2]) < 2.5)
 report("no particle left the polygon", inside, "max |x|, |y| %.4f" % np.abs(xa[:, :2]).max())
 PY

@@ -524,6 +524,21 @@ pond { type polygon; points ((-5 -5 0) (5 -5 0) (5 -5 0) (5 5 0) (-5 5 0)); flui
 EOF
 badRun "sphWalls (2-D): polygon with a repeated point" vhSPHFoam sphWalls points
 
+newMistake "$b2"; walls << 'EOF'
+bank { type polyline; points ((-5 -5 0)); fluid left; }
+EOF
+badRun "sphWalls (2-D): polyline with 1 point" vhSPHFoam sphWalls points
+
+newMistake "$b2"; walls << 'EOF'
+bank { type polyline; points ((-5 -5 0) (5 -5 0)); fluid inside; }
+EOF
+badRun "sphWalls (2-D): polyline fluid inside (left or right expected)" vhSPHFoam sphWalls fluid
+
+newMistake "$b2"; walls << 'EOF'
+bank { type polyline; points ((-5 -5 0) (5 -5 0)); fluid right; }
+EOF
+badRun "sphWalls (2-D): polyline with the fluid on its back" vhSPHFoam sphWalls "'bank'"
+
 
 #------------------------------------------------------------------------------
 # The cloud files 0/lagrangian/water/* (vhSPHFoam)

@@ -157,6 +157,21 @@ TEST_CASE("forces are the exact gradient of the internal energy", "[forces]")
                 CHECK(tm().ghosts().size() > 10);
                 WARN("2-D " << kernel << " " << hMode << " mirror circle + plane: max |FD - T|/max|T| = " << err);
             }
+            SECTION("2-D bent polyline wall, " + kernel + " " + hMode)
+            {
+                // a shallow V under the cloud: contacts with both segments
+                // and the vertex between them
+                testModel tm
+                (
+                    props(2, kernel, hMode),
+                    "floor { type polyline; points ((-0.5 0.05 0) (0.5 -0.03 0) (1.5 0.05 0)); fluid left; }",
+                    vector(0, 0, -9.81)
+                );
+                fillLattice(tm.cloud(), 2, labelVector(10, 6, 1), dx, 1000, 0.1);
+                const scalar err =
+                    forceEnergyMismatch(tm, labelList({0, 4, 5, 6, 15, 59}), 1e-4*dx);
+                WARN("2-D " << kernel << " " << hMode << " polyline: max |FD - T|/max|T| = " << err);
+            }
             SECTION("2-D circle wall, " + kernel + " " + hMode)
             {
                 testModel tm

@@ -124,6 +124,57 @@ bool Foam::walls::polygon::inside
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+void Foam::walls::polygon::chainContacts
+(
+    const UList<point>& points,
+    const UList<vector>& edgeNormals,
+    const bool closed,
+    const point& p,
+    const scalar sign,
+    const scalar reach,
+    const label i,
+    DynamicList<contact>& result
+)
+{
+    const label n = points.size();
+    const label nEdges = closed ? n : n - 1;
+
+    // Closest point of each edge: a + t e, t in [0, 1]
+    auto closestT = [&](const label s)
+    {
+        const point& a = points[s];
+        const vector e = points[(s + 1) % n] - a;
+        return min(max(((p - a) & e)/(e & e), scalar(0)), scalar(1));
+    };
+
+    for (label s = 0; s < nEdges; ++s)
+    {
+        const point& a = points[s];
+        const vector e = points[(s + 1) % n] - a;
+        const scalar t = closestT(s);
+        const point closest = a + t*e;
+        const scalar dist = mag(p - closest);
+        const scalar y = sign*dist;
+        if (y >= reach)
+        {
+            continue;
+        }
+        // A shared closest vertex counts once (for the edge that ends there
+        // the next edge starts there)
+        const label next = s + 1 < nEdges ? s + 1 : (closed ? 0 : -1);
+        if (t >= 1 && next >= 0 && closestT(next) <= 0)
+        {
+            continue;
+        }
+        const vector normal =
+            dist > 1e-12*mag(e)
+          ? (sign/dist)*(p - closest)
+          : edgeNormals[s];
+        result.append(contact{i, y, normal});
+    }
+}
+
+
 void Foam::walls::polygon::contacts
 (
     const vectorField& x,
@@ -131,45 +182,11 @@ void Foam::walls::polygon::contacts
     DynamicList<contact>& result
 ) const
 {
-    const label n = points_.size();
-    scalarList t(n);
-    scalarList dist(n);
-    List<point> closest(n);
-
     forAll(x, i)
     {
         const point p(x[i].x(), x[i].y(), 0);
-        const bool in = inside(p);
-        const scalar sign = (in == fluidInside_) ? 1 : -1;
-
-        for (label s = 0; s < n; ++s)
-        {
-            const point& a = points_[s];
-            const vector e = points_[(s + 1) % n] - a;
-            t[s] = min(max(((p - a) & e)/(e & e), scalar(0)), scalar(1));
-            closest[s] = a + t[s]*e;
-            dist[s] = mag(p - closest[s]);
-        }
-
-        for (label s = 0; s < n; ++s)
-        {
-            const scalar y = sign*dist[s];
-            if (y >= reach[i])
-            {
-                continue;
-            }
-            // A shared closest vertex counts once (for the edge that ends
-            // there the next edge starts there)
-            if (t[s] >= 1 && t[(s + 1) % n] <= 0)
-            {
-                continue;
-            }
-            const vector n =
-                dist[s] > 1e-12*mag(points_[(s + 1) % points_.size()] - points_[s])
-              ? (sign/dist[s])*(p - closest[s])
-              : edgeNormals_[s];
-            result.append(contact{i, y, n});
-        }
+        const scalar sign = (inside(p) == fluidInside_) ? 1 : -1;
+        chainContacts(points_, edgeNormals_, true, p, sign, reach[i], i, result);
     }
 }
 

@@ -80,6 +80,23 @@ public:
         //- Whether p is inside the closed polygon (crossing number, x-y)
         static bool inside(const UList<point>& polygon, const point& p);
 
+        //- Append the contacts of particle i at p with the edges of a chain
+        //- of points (closed: a polygon, the last edge back to the first
+        //- point) that lie within reach: the distance to each edge signed
+        //- by sign, the normal from the edge's closest point (or, on the
+        //- edge, edgeNormals[s]); a vertex closest for two edges counts once
+        static void chainContacts
+        (
+            const UList<point>& points,
+            const UList<vector>& edgeNormals,
+            const bool closed,
+            const point& p,
+            const scalar sign,
+            const scalar reach,
+            const label i,
+            DynamicList<contact>& result
+        );
+
 
     // Constructors
 

@@ -13,6 +13,7 @@ Description
       - circle       centre, radius, fluid inside or outside (in 3-D a
                      cylinder along z)
       - polygon      closed polygon, fluid inside or outside
+      - polyline     open chain of segments, fluid on its left or right
       - meshPatches  the planar patches of the background mesh
     plane and circle walls take 'boundary gamma;' (default: the paper's
     gamma correction and contact force) or 'boundary mirror;' (mirror ghosts

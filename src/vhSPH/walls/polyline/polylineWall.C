@@ -1,0 +1,142 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+\*---------------------------------------------------------------------------*/
+
+#include "polylineWall.H"
+#include "polygonWall.H"
+#include "sphDictionaryChecks.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace walls
+{
+    defineTypeNameAndDebug(polyline, 0);
+    addToRunTimeSelectionTable(sphWall, polyline, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::walls::polyline::polyline
+(
+    const word& name,
+    const dictionary& dict,
+    const label dim,
+    const polyMesh* meshPtr
+)
+:
+    sphWall(name, dim),
+    points_(dict.get<pointField>("points")),
+    edgeNormals_()
+{
+    sphDict::checkKeywords(dict, {"type", "points", "fluid"});
+    const bool fluidLeft =
+        sphDict::getChoice(dict, "fluid", {"left", "right"}) == "left";
+
+    if (dim != 2)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Wall " << name << ": a polyline is a 2-D wall; this case has "
+            << dim << " dimension(s)" << nl << exit(FatalIOError);
+    }
+    if (points_.size() < 2)
+    {
+        sphDict::badValue
+        (
+            dict, "points", "a list of at least 2 points",
+            Foam::name(points_.size()) + " point(s)"
+        );
+    }
+
+    forAll(points_, i)
+    {
+        points_[i].z() = 0;
+    }
+    edgeNormals_.setSize(points_.size() - 1);
+    forAll(edgeNormals_, s)
+    {
+        const vector e = points_[s + 1] - points_[s];
+        const scalar len = mag(e);
+        if (len < VSMALL)
+        {
+            sphDict::badValue
+            (
+                dict, "points", "distinct consecutive points",
+                "a repeated point (number " + Foam::name(s) + ")"
+            );
+        }
+        const vector left(-e.y()/len, e.x()/len, 0);
+        edgeNormals_[s] = fluidLeft ? left : -left;
+    }
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::scalar Foam::walls::polyline::side(const point& p) const
+{
+    // The closest point of the chain: segment s, parameter t
+    const label nEdges = edgeNormals_.size();
+    label best = 0;
+    scalar bestT = 0;
+    scalar bestDist = GREAT;
+    for (label s = 0; s < nEdges; ++s)
+    {
+        const point& a = points_[s];
+        const vector e = points_[s + 1] - a;
+        const scalar t = min(max(((p - a) & e)/(e & e), scalar(0)), scalar(1));
+        const scalar d = magSqr(p - (a + t*e));
+        if (d < bestDist)
+        {
+            best = s;
+            bestT = t;
+            bestDist = d;
+        }
+    }
+
+    // The normal there: the segment's, or at an inner vertex the mean of
+    // the two segments' (the pseudo-normal, which decides the side of every
+    // point closest to that vertex)
+    vector normal = edgeNormals_[best];
+    point closest = points_[best] + bestT*(points_[best + 1] - points_[best]);
+    if (bestT >= 1 && best + 1 < nEdges)
+    {
+        normal = edgeNormals_[best] + edgeNormals_[best + 1];
+        closest = points_[best + 1];
+    }
+    else if (bestT <= 0 && best > 0)
+    {
+        normal = edgeNormals_[best - 1] + edgeNormals_[best];
+        closest = points_[best];
+    }
+    return ((p - closest) & normal) >= 0 ? 1 : -1;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::walls::polyline::contacts
+(
+    const vectorField& x,
+    const scalarField& reach,
+    DynamicList<contact>& result
+) const
+{
+    forAll(x, i)
+    {
+        const point p(x[i].x(), x[i].y(), 0);
+        polygon::chainContacts
+        (
+            points_, edgeNormals_, false, p, side(p), reach[i], i, result
+        );
+    }
+}
+
+
+// ************************************************************************* //
