@@ -19,6 +19,7 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.environ.get("VHSPH_PROJECT_DIR", ""), "tutorials", "shallowWater", "scripts"))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
 import circularDam  # noqa: E402
 import vhsphcase  # noqa: E402
