@@ -74,23 +74,8 @@ Foam::walls::polygon::polygon
     }
     const bool ccw = area2 > 0;
 
-    edgeNormals_.setSize(n);
-    forAll(points_, i)
-    {
-        const vector e = points_[(i + 1) % n] - points_[i];
-        const scalar len = mag(e);
-        if (len < VSMALL)
-        {
-            sphDict::badValue
-            (
-                dict, "points", "distinct consecutive points",
-                "a repeated point (number " + Foam::name(i) + ")"
-            );
-        }
-        const vector left(-e.y()/len, e.x()/len, 0);
-        // The interior of a counter-clockwise polygon is on the left
-        edgeNormals_[i] = (ccw == fluidInside_) ? left : -left;
-    }
+    // The interior of a counter-clockwise polygon is on the left
+    edgeNormals_ = chainNormals(points_, true, ccw == fluidInside_, dict);
 }
 
 
@@ -123,6 +108,35 @@ bool Foam::walls::polygon::inside
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::vectorField Foam::walls::polygon::chainNormals
+(
+    const UList<point>& points,
+    const bool closed,
+    const bool left,
+    const dictionary& dict
+)
+{
+    const label n = points.size();
+    vectorField normals(closed ? n : n - 1);
+    forAll(normals, s)
+    {
+        const vector e = points[(s + 1) % n] - points[s];
+        const scalar len = mag(e);
+        if (len < VSMALL)
+        {
+            sphDict::badValue
+            (
+                dict, "points", "distinct consecutive points",
+                "a repeated point (number " + Foam::name(s) + ")"
+            );
+        }
+        const vector leftNormal(-e.y()/len, e.x()/len, 0);
+        normals[s] = left ? leftNormal : -leftNormal;
+    }
+    return normals;
+}
+
 
 void Foam::walls::polygon::chainContacts
 (

@@ -80,6 +80,18 @@ public:
         //- Whether p is inside the closed polygon (crossing number, x-y)
         static bool inside(const UList<point>& polygon, const point& p);
 
+        //- Unit normal of each edge of a chain of points (closed: the last
+        //- edge back to the first point), to the left of the edge's
+        //- direction or to its right; a repeated point is a FatalIOError
+        //- on entry 'points' of dict
+        static vectorField chainNormals
+        (
+            const UList<point>& points,
+            const bool closed,
+            const bool left,
+            const dictionary& dict
+        );
+
         //- Append the contacts of particle i at p with the edges of a chain
         //- of points (closed: a polygon, the last edge back to the first
         //- point) that lie within reach: the distance to each edge signed

@@ -58,22 +58,7 @@ Foam::walls::polyline::polyline
     {
         points_[i].z() = 0;
     }
-    edgeNormals_.setSize(points_.size() - 1);
-    forAll(edgeNormals_, s)
-    {
-        const vector e = points_[s + 1] - points_[s];
-        const scalar len = mag(e);
-        if (len < VSMALL)
-        {
-            sphDict::badValue
-            (
-                dict, "points", "distinct consecutive points",
-                "a repeated point (number " + Foam::name(s) + ")"
-            );
-        }
-        const vector left(-e.y()/len, e.x()/len, 0);
-        edgeNormals_[s] = fluidLeft ? left : -left;
-    }
+    edgeNormals_ = polygon::chainNormals(points_, false, fluidLeft, dict);
 }
 
 
