@@ -58,6 +58,25 @@ print("%s 22-readers: VTK's OpenFOAM reader sees the cloud at t = %g with %s of 
 arrays = [found.GetPointData().GetArrayName(i) for i in range(found.GetPointData().GetNumberOfArrays())] if found else []
 ok = "depth" in arrays and "U" in arrays
 print("%s 22-readers: and its fields (%s)" % ("PASS" if ok else "FAIL", " ".join(sorted(arrays))))
+# the mesh fields (meshFields of the tutorial) on the internal mesh
+r.EnableAllCellArrays()
+r.Update()
+out = r.GetOutput()
+mesh = None
+it = out.NewIterator()
+it.InitTraversal()
+while not it.IsDoneWithTraversal():
+    if it.GetCurrentMetaData().Get(vtk.vtkCompositeDataSet.NAME()) == "internalMesh":
+        mesh = it.GetCurrentDataObject()
+    it.GoToNextItem()
+cells = mesh.GetCellData() if mesh else None
+names = [cells.GetArrayName(i) for i in range(cells.GetNumberOfArrays())] if cells else []
+depth = cells.GetArray("depth") if cells else None
+ok = depth is not None and mesh.GetNumberOfCells() == depth.GetNumberOfTuples() \
+    and 0.4 < depth.GetRange()[1] < 1.2 and "U" in names and "volumeFraction" in names
+print("%s 22-readers: and the mesh fields on the internal mesh (%s; depth %s)"
+      % ("PASS" if ok else "FAIL", " ".join(sorted(names)),
+         "%.3f..%.3f" % depth.GetRange() if depth else "missing"))
 PY
 
 # decomposePar / reconstructPar round trip
@@ -94,4 +113,8 @@ b = load("0.2")
 ok = len(a[0]) == len(b[0]) and (a[0] == b[0]).all() and np.allclose(a[1], b[1], rtol=0, atol=0) \
     and np.allclose(a[2], b[2], rtol=0, atol=0)
 print("%s 22-readers: reconstructPar gives back the %d particles with their fields" % ("PASS" if ok else "FAIL", len(b[0])))
+ds = vhsphcase.read_internal_field(c + "/0.2.serial/depth")
+dr = vhsphcase.read_internal_field(c + "/0.2/depth")
+ok = ds is not None and dr is not None and ds.shape == dr.shape and np.array_equal(ds, dr)
+print("%s 22-readers: and the mesh field depth of its %d cells" % ("PASS" if ok else "FAIL", 0 if ds is None else ds.size))
 PY
