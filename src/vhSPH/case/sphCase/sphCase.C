@@ -525,8 +525,25 @@ void Foam::sphCase::checkStep()
     const sphModel::stepStatistics& st = model.statistics();
     const label n = cloud.size();
 
-    // Non-finite values
+    // Non-finite values: the first particle with one (a parallel scan),
+    // then what is wrong with it
+    label firstBad = n;
+    #pragma omp parallel for schedule(static) reduction(min:firstBad)
     for (label i = 0; i < n; ++i)
+    {
+        if
+        (
+            !isFiniteValue(cloud.position[i])
+         || !isFiniteValue(cloud.velocity[i])
+         || !isFiniteValue(cloud.acceleration[i])
+         || !isFiniteValue(cloud.density[i]) || !(cloud.density[i] > 0)
+         || !isFiniteValue(cloud.pressure[i])
+        )
+        {
+            firstBad = min(firstBad, i);
+        }
+    }
+    for (label i = firstBad; i < n; ++i)
     {
         wordList bad;
         if (!isFiniteValue(cloud.position[i])) bad.append("position");
@@ -587,7 +604,16 @@ void Foam::sphCase::checkStep()
 
     // The mesh: a bounding-box test each step (cheap)
     const boundBox& bb = mesh_.bounds();
+    label firstOut = n;
+    #pragma omp parallel for schedule(static) reduction(min:firstOut)
     for (label i = 0; i < n; ++i)
+    {
+        if (!bb.contains(cloud.position[i]))
+        {
+            firstOut = min(firstOut, i);
+        }
+    }
+    for (label i = firstOut; i < n; ++i)
     {
         if (!bb.contains(cloud.position[i]))
         {
