@@ -34,6 +34,25 @@ Foam::sphWalls::sphWalls
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+Foam::scalar Foam::sphWalls::mirrorDistance
+(
+    const sphWall& wall,
+    const point& p
+)
+{
+    if (wall.isMirror())
+    {
+        const Pair<vector> plane(wall.mirrorPlane());
+        return (p - plane.first()) & plane.second();
+    }
+    point g;
+    tensor J;
+    scalar y;
+    wall.mirror(p, g, J, y);
+    return y;
+}
+
+
 void Foam::sphWalls::build
 (
     const vectorField& x,
@@ -260,21 +279,9 @@ Foam::boolList Foam::sphWalls::outside(const vectorField& x) const
         const sphWall& wall = walls_[w];
         if (wall.isMirror() || wall.ghostMirror())
         {
-            const Pair<vector> mp(wall.mirrorPlane());
             forAll(x, i)
             {
-                scalar y;
-                if (wall.isMirror())
-                {
-                    y = (x[i] - mp.first()) & mp.second();
-                }
-                else
-                {
-                    point g;
-                    tensor J;
-                    wall.mirror(x[i], g, J, y);
-                }
-                if (y < 0) result[i] = true;
+                if (mirrorDistance(wall, x[i]) < 0) result[i] = true;
             }
         }
         else
@@ -301,25 +308,13 @@ Foam::sphWalls::crossing Foam::sphWalls::behind
     crossing result;
     forAll(walls_, w)
     {
-        const bool plane = walls_[w].isMirror();
-        if (!plane && !walls_[w].ghostMirror())
+        if (!walls_[w].isMirror() && !walls_[w].ghostMirror())
         {
             continue;
         }
-        const Pair<vector> mp(plane ? walls_[w].mirrorPlane() : Pair<vector>());
         forAll(x, i)
         {
-            scalar y;
-            if (plane)
-            {
-                y = (x[i] - mp.first()) & mp.second();
-            }
-            else
-            {
-                point g;
-                tensor J;
-                walls_[w].mirror(x[i], g, J, y);
-            }
+            const scalar y = mirrorDistance(walls_[w], x[i]);
             if (y < 0)
             {
                 ++result.count;

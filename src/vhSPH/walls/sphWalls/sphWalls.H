@@ -45,6 +45,13 @@ class sphWalls
         PtrList<sphWall> walls_;
 
 
+    // Private Member Functions
+
+        //- Signed distance of p to a symmetry plane or mirror wall
+        //- (positive in the fluid)
+        static scalar mirrorDistance(const sphWall& wall, const point& p);
+
+
 public:
 
     //- A particle behind a wall
