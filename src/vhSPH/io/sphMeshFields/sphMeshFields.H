@@ -9,14 +9,10 @@ Class
 Description
     Eulerian fields on the background mesh at each write time, so that
     foamToVTK, ParaView and OpenFOAM's own probes, sets and surfaces work on
-    the SPH solution.  The value in cell c is the Shepard-normalised SPH
-    interpolation at its centre,
-        f(x_c) = sum_J V_J f_J W(x_c - x_J, h_J) / sum_J V_J W(x_c - x_J, h_J),
-    V_J = m_J/rho_J, over the particles, their periodic and symmetry images
-    and their mirror ghosts; volumeFraction is the denominator itself
-    (about 1 in the fluid, 0 away from it) and the interpolated fields are 0
-    where it is 0 and in cells whose centre is behind a wall.  Boundary
-    values are those of the cells next to them.
+    the SPH solution.  The value in cell c is the particle field at its
+    centre, by sphPointInterpolation (Shepard-normalised, images and mirror
+    ghosts included, 0 where no particle reaches and behind walls).
+    Boundary values are those of the cells next to them.
 
     In constant/sphProperties:
     \verbatim
