@@ -450,18 +450,7 @@ int main(int argc, char *argv[])
 
     sphCloudIO io(mesh, cloudName);
     io.beginWrite(runTime.timeName(), IOstream::ASCII);
-    io.writePositions(cloud.position, cells);
-    io.writeField("U", cloud.velocity);
-    io.writeField("mass", cloud.mass);
-    io.writeField("rho", cloud.density);
-    if (rhoW > 0)
-    {
-        io.writeField("depth", cloud.density/rhoW);
-    }
-    io.writeField("origId", cloud.id);
-    dictionary cloudProperties;
-    cloudProperties.add("geometry", word("positions"));
-    io.writeDictionary(fileName("uniform")/"lagrangian"/cloudName, "cloudProperties", cloudProperties);
+    io.writeCloud(cloud, cells, sphCloud::initial, rhoW);
     io.endWrite();
 
     Info<< "Wrote " << n << " particles to " << io.cloudDir(runTime.timeName())

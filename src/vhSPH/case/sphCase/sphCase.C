@@ -718,32 +718,10 @@ void Foam::sphCase::writeCloud()
 
     io_.beginWrite(timeName, runTime_.writeFormat());
 
-    io_.writePositions(cloud.position, cells);
-    io_.writeField("U", cloud.velocity);
-    io_.writeField("acceleration", cloud.acceleration);
-    io_.writeField("mass", cloud.mass);
-    io_.writeField("rho", cloud.density);
-    io_.writeField("densityRate", cloud.densityRate);
-    io_.writeField("densityRateOld", cloud.densityRateOld);
-    io_.writeField("p", cloud.pressure);
-    io_.writeField("smoothingLength", cloud.smoothingLength);
-    io_.writeField("wallCorrection", cloud.wallGamma);
-    io_.writeField("nNeighbours", cloud.nNeighbours);
-    io_.writeField("densityIterations", cloud.densityIterations);
-    io_.writeField("origId", cloud.id);
-    io_.writeField("origProcId", cloud.origProcId);
-    if (model.eos().isShallowWater())
-    {
-        io_.writeField("depth", cloud.density/model.eos().referenceDensity());
-    }
-
-    // Readers find the cloud through its geometry entry
-    dictionary cloudProperties;
-    cloudProperties.add("geometry", word("positions"));
-    io_.writeDictionary
+    io_.writeCloud
     (
-        fileName("uniform")/"lagrangian"/cloudName_, "cloudProperties",
-        cloudProperties
+        cloud, cells, sphCloud::written,
+        model.eos().isShallowWater() ? model.eos().referenceDensity() : 0
     );
 
     // What Time::writeTimeDict writes

@@ -6,68 +6,34 @@
 
 #include "sphCloud.H"
 
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-    template<class Type>
-    void reorderField(Foam::Field<Type>& fld, const Foam::labelUList& order)
-    {
-        Foam::Field<Type> old(std::move(fld));
-        fld.setSize(order.size());
-        forAll(order, i)
-        {
-            fld[i] = old[order[i]];
-        }
-    }
-}
-
-
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::sphCloud::setSize(const label n)
 {
-    position.setSize(n, Zero);
-    velocity.setSize(n, Zero);
-    acceleration.setSize(n, Zero);
-    mass.setSize(n, Zero);
-    density.setSize(n, Zero);
-    smoothingLength.setSize(n, Zero);
-    hConstant.setSize(n, Zero);
-    densityRate.setSize(n, Zero);
-    densityRateOld.setSize(n, Zero);
-    pressure.setSize(n, Zero);
-    soundSpeed.setSize(n, Zero);
-    internalEnergy.setSize(n, Zero);
-    beta.setSize(n, Zero);
-    wallGamma.setSize(n, 1.0);
-    nNeighbours.setSize(n, Zero);
-    densityIterations.setSize(n, Zero);
-    id.setSize(n, -1);
-    origProcId.setSize(n, Zero);
+    #define vhSPH_setSize(Type, member, file, flags, init)                     \
+        member.setSize(n, Type(init));
+    VHSPH_CLOUD_FIELDS(vhSPH_setSize)
+    #undef vhSPH_setSize
 }
 
 
 void Foam::sphCloud::reorder(const labelUList& order)
 {
-    reorderField(position, order);
-    reorderField(velocity, order);
-    reorderField(acceleration, order);
-    reorderField(mass, order);
-    reorderField(density, order);
-    reorderField(smoothingLength, order);
-    reorderField(hConstant, order);
-    reorderField(densityRate, order);
-    reorderField(densityRateOld, order);
-    reorderField(pressure, order);
-    reorderField(soundSpeed, order);
-    reorderField(internalEnergy, order);
-    reorderField(beta, order);
-    reorderField(wallGamma, order);
-    reorderField(nNeighbours, order);
-    reorderField(densityIterations, order);
-    reorderField(id, order);
-    reorderField(origProcId, order);
+    forAllFields
+    (
+        [&](const fieldInfo& info, auto& fld)
+        {
+            if (info.has(carried))
+            {
+                auto old(std::move(fld));
+                fld.setSize(order.size());
+                forAll(order, i)
+                {
+                    fld[i] = old[order[i]];
+                }
+            }
+        }
+    );
 }
 
 

@@ -8,20 +8,14 @@ Class
 
 Description
     The particle state as contiguous fields (structure of arrays): what the
-    pair loops read.  No per-particle objects.
-
-    Per particle I:
-      - position x, velocity v (at the step, v^n), acceleration a^n
-      - mass m, density rho (2-D mass per area for shallow water, eq. 63)
-      - smoothing length h and the constant rho h^d = hConstant (eq. 8)
-      - densityRate (eq. 25), and that of the step before, for the first
-        guess (57) of the next step
-      - pressure p, sound speed c, internal energy per unit mass pi
-      - beta (eq. 24), wall correction Gamma (eq. 5)
-      - nNeighbours (within 2h), densityIterations, id (origId), origProcId
+    pair loops read.  No per-particle objects.  The fields are those of the
+    registry sphCloudFields.H, one member each; forAllFields() visits them
+    with their file name and flags, so that the jobs that go over every
+    field (sizing, reordering, reading, writing, transfer) are written once.
 
 SourceFiles
     sphCloud.C
+    sphCloudI.H
 
 \*---------------------------------------------------------------------------*/
 
@@ -31,7 +25,7 @@ SourceFiles
 #include "vectorField.H"
 #include "scalarField.H"
 #include "labelField.H"
-#include "word.H"
+#include "sphCloudFields.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -46,29 +40,36 @@ class sphCloud
 {
 public:
 
-    // Public Data (the fields; sized together by setSize)
+    //- What is done with a field (the flags column of sphCloudFields.H)
+    enum fieldFlag : unsigned
+    {
+        written = 1,
+        initial = 2,
+        required = 4,
+        restart = 8,
+        carried = 16,
+        geometry = 32
+    };
 
-        vectorField position;
-        vectorField velocity;
-        vectorField acceleration;
+    //- A field's name (its file) and flags, as forAllFields gives them
+    struct fieldInfo
+    {
+        const char* name;
+        unsigned flags;
 
-        scalarField mass;
-        scalarField density;
-        scalarField smoothingLength;
-        scalarField hConstant;
-        scalarField densityRate;
-        scalarField densityRateOld;
+        bool has(const unsigned f) const
+        {
+            return (flags & f) != 0;
+        }
+    };
 
-        scalarField pressure;
-        scalarField soundSpeed;
-        scalarField internalEnergy;
-        scalarField beta;
-        scalarField wallGamma;
 
-        labelField nNeighbours;
-        labelField densityIterations;
-        labelField id;
-        labelField origProcId;
+    // Public Data: the fields of the registry, sized together by setSize
+
+        #define vhSPH_declareField(Type, member, file, flags, init)          \
+            Field<Type> member;
+        VHSPH_CLOUD_FIELDS(vhSPH_declareField)
+        #undef vhSPH_declareField
 
 
     // Constructors
@@ -83,16 +84,29 @@ public:
             return position.size();
         }
 
-        //- Resize every field
+        //- Resize every field (new particles take the initial values)
         void setSize(const label n);
 
-        //- Reorder every field: new[i] = old[order[i]]
+        //- Reorder the carried fields, new[i] = old[order[i]]; the others
+        //- keep their size (they are solved again before they are read)
         void reorder(const labelUList& order);
+
+        //- Call visit(info, field) for every field, in the registry's order
+        template<class Visitor>
+        inline void forAllFields(const Visitor& visit);
+
+        template<class Visitor>
+        inline void forAllFields(const Visitor& visit) const;
 
         //- Bytes held per particle by the fields
         static constexpr size_t bytesPerParticle()
         {
-            return 3*sizeof(vector) + 11*sizeof(scalar) + 4*sizeof(label);
+            return 0
+            #define vhSPH_fieldBytes(Type, member, file, flags, init)        \
+                + sizeof(Type)
+            VHSPH_CLOUD_FIELDS(vhSPH_fieldBytes)
+            #undef vhSPH_fieldBytes
+            ;
         }
 };
 
@@ -100,6 +114,10 @@ public:
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#include "sphCloudI.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -232,81 +232,59 @@ Foam::sphCloudIO::contents Foam::sphCloudIO::read
     result.found = true;
     result.size = n;
 
-    // mass (required)
-    if (!readOptionalField(mesh_, timeName, cloudName_, "mass", n, cloud.mass))
-    {
-        FatalErrorInFunction
-            << "Missing field " << dir/"mass" << " (particle masses)" << nl
-            << exit(FatalError);
-    }
+    // The fields of the registry that a cloud may hold: missing optional
+    // ones keep their initial values, a restart needs all of its own
+    result.restartable = true;
+    wordHashSet found;
+    cloud.forAllFields
+    (
+        [&](const sphCloud::fieldInfo& info, auto& fld)
+        {
+            if
+            (
+                info.has(sphCloud::geometry)
+             || !info.has(sphCloud::initial | sphCloud::restart)
+            )
+            {
+                return;
+            }
+            if (readOptionalField(mesh_, timeName, cloudName_, info.name, n, fld))
+            {
+                found.insert(info.name);
+                return;
+            }
+            result.restartable = result.restartable && !info.has(sphCloud::restart);
+            if (!info.has(sphCloud::required))
+            {
+                return;
+            }
 
-    // density: rho, else depth (shallow water)
-    if (!readOptionalField(mesh_, timeName, cloudName_, "rho", n, cloud.density))
-    {
-        scalarField depth;
-        if
-        (
-            depthToDensity > 0
-         && readOptionalField(mesh_, timeName, cloudName_, "depth", n, depth)
-        )
-        {
-            cloud.density = depthToDensity*depth;
-        }
-        else
-        {
+            // The density of shallow water may be given as the depth
+            const bool isDensity =
+                static_cast<const void*>(&fld) == &cloud.density;
+            scalarField depth;
+            if
+            (
+                isDensity
+             && depthToDensity > 0
+             && readOptionalField(mesh_, timeName, cloudName_, "depth", n, depth)
+            )
+            {
+                cloud.density = depthToDensity*depth;
+                return;
+            }
             FatalErrorInFunction
-                << "Missing field " << dir/"rho"
-                << (depthToDensity > 0 ? " (or depth)" : "")
-                << " (particle densities, the first guess of the density"
-                << " solution)" << nl << exit(FatalError);
+                << "Missing field " << dir/info.name
+                << (isDensity && depthToDensity > 0 ? " (or depth)" : "")
+                << ": every cloud needs its particles' " << info.name << nl
+                << exit(FatalError);
         }
-    }
+    );
 
-    vectorField U;
-    if (readOptionalField(mesh_, timeName, cloudName_, "U", n, U))
-    {
-        cloud.velocity.transfer(U);
-    }
-
-    labelField ids;
-    if (readOptionalField(mesh_, timeName, cloudName_, "origId", n, ids))
-    {
-        cloud.id.transfer(ids);
-    }
-    else
+    // The ids of a cloud without them are the particle indices
+    if (!found.found("origId"))
     {
         forAll(cloud.id, i) cloud.id[i] = i;
-    }
-    labelField procs;
-    if (readOptionalField(mesh_, timeName, cloudName_, "origProcId", n, procs))
-    {
-        cloud.origProcId.transfer(procs);
-    }
-
-    // The state a restart needs
-    vectorField a;
-    scalarField rhoDot, h;
-    const bool hasA =
-        readOptionalField(mesh_, timeName, cloudName_, "acceleration", n, a);
-    const bool hasRate =
-        readOptionalField(mesh_, timeName, cloudName_, "densityRate", n, rhoDot);
-    const bool hasH =
-        readOptionalField(mesh_, timeName, cloudName_, "smoothingLength", n, h);
-    if (hasA && hasRate && hasH)
-    {
-        scalarField rhoDotOld;
-        if (readOptionalField(mesh_, timeName, cloudName_, "densityRateOld", n, rhoDotOld))
-        {
-            cloud.densityRateOld.transfer(rhoDotOld);
-        }
-        else
-        {
-            cloud.densityRateOld = rhoDot;
-        }
-        cloud.acceleration.transfer(a);
-        cloud.densityRate.transfer(rhoDot);
-        cloud.smoothingLength.transfer(h);
-        result.restartable = true;
     }
 
     return result;
@@ -468,6 +446,48 @@ void Foam::sphCloudIO::writeField(const word& name, const labelField& fld)
     *osPtr << fld << nl;
     IOobject::writeEndDivider(*osPtr);
     checkStream(*osPtr);
+}
+
+
+void Foam::sphCloudIO::writeCloud
+(
+    const sphCloud& cloud,
+    const labelUList& cells,
+    const unsigned which,
+    const scalar rhoW
+)
+{
+    cloud.forAllFields
+    (
+        [&](const sphCloud::fieldInfo& info, const auto& fld)
+        {
+            if (!info.has(which))
+            {
+                return;
+            }
+            if (info.has(sphCloud::geometry))
+            {
+                writePositions(cloud.position, cells);
+            }
+            else
+            {
+                writeField(info.name, fld);
+            }
+        }
+    );
+    if (rhoW > 0)
+    {
+        writeField("depth", cloud.density/rhoW);
+    }
+
+    // Readers find the cloud through its geometry entry
+    dictionary cloudProperties;
+    cloudProperties.add("geometry", word("positions"));
+    writeDictionary
+    (
+        fileName("uniform")/"lagrangian"/cloudName_, "cloudProperties",
+        cloudProperties
+    );
 }
 
 

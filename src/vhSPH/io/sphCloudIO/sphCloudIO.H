@@ -81,7 +81,7 @@ public:
     {
         bool found = false;
         label size = 0;
-        bool restartable = false;   // acceleration, densityRate, smoothingLength
+        bool restartable = false;   // every restart field of the registry
     };
 
 
@@ -126,6 +126,18 @@ public:
             void writeField(const word& name, const scalarField& fld);
             void writeField(const word& name, const vectorField& fld);
             void writeField(const word& name, const labelField& fld);
+
+            //- The cloud: the fields of the registry that have the flag
+            //- which (sphCloud::written, or initial for an initial cloud), the
+            //- positions with the cell of each particle, the depth rho/rhoW
+            //- of shallow water (rhoW > 0), and cloudProperties for readers
+            void writeCloud
+            (
+                const sphCloud& cloud,
+                const labelUList& cells,
+                const unsigned which,
+                const scalar rhoW
+            );
 
             //- A dictionary file below the time directory (e.g. "uniform")
             void writeDictionary

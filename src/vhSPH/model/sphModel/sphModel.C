@@ -8,6 +8,7 @@
 #include "finiteValues.H"
 #include "sphDictionaryChecks.H"
 #include "Pair.H"
+#include "mortonOrder.H"
 #include <chrono>
 #include <algorithm>
 #include <cstdint>
@@ -198,50 +199,8 @@ void Foam::sphModel::reorderParticles()
     // and ids alone.
     if (reorderInterval_ > 0 && stepIndex_ % reorderInterval_ == 0 && n > 1)
     {
-        const boundBox bb(cloud_.position);
-        const vector span = max(bb.span(), vector::uniform(VSMALL));
-        List<std::pair<uint64_t, label>> keys(n);
-        #pragma omp parallel for schedule(static)
-        for (label i = 0; i < n; ++i)
-        {
-            uint64_t key = 0;
-            uint64_t c[3];
-            for (direction k = 0; k < 3; ++k)
-            {
-                scalar s = (cloud_.position[i][k] - bb.min()[k])/span[k];
-                if (!(s >= 0)) s = 0;
-                if (!(s <= 1)) s = 1;
-                c[k] = uint64_t(s*2097151.0);
-            }
-            for (int b = 20; b >= 0; --b)
-            {
-                for (label k = 0; k < dim_; ++k)
-                {
-                    key = (key << 1) | ((c[k] >> b) & 1);
-                }
-            }
-            keys[i] = std::make_pair(key, i);
-        }
-        auto less = [&](const std::pair<uint64_t, label>& a, const std::pair<uint64_t, label>& b)
-        {
-            return a.first < b.first
-                || (a.first == b.first && cloud_.id[a.second] < cloud_.id[b.second]);
-        };
-        // in two halves in parallel, then merged
-        const label mid = n/2;
-        #pragma omp parallel sections
-        {
-            #pragma omp section
-            std::sort(keys.begin(), keys.begin() + mid, less);
-            #pragma omp section
-            std::sort(keys.begin() + mid, keys.end(), less);
-        }
-        std::inplace_merge(keys.begin(), keys.begin() + mid, keys.end(), less);
-        labelList order(n);
-        for (label i = 0; i < n; ++i)
-        {
-            order[i] = keys[i].second;
-        }
+        labelList order;
+        mortonOrder(cloud_.position, cloud_.id, dim_, order);
         cloud_.reorder(order);
     }
 

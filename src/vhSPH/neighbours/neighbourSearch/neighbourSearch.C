@@ -5,8 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "neighbourSearch.H"
-#include "finiteValues.H"
-#include <algorithm>
+#include "mortonOrder.H"
 #include <cstdint>
 #include <cstring>
 #include "SubList.H"
@@ -147,79 +146,7 @@ void Foam::neighbourSearch::buildTree
 {
     const label n = x.size();
 
-    // Morton (Z-order) keys of the positions in their bounding box, 21 bits
-    // per direction; ties broken by id, so the order follows from positions
-    // and ids alone
-    point lo = point::uniform(GREAT), hi = point::uniform(-GREAT);
-    for (label i = 0; i < n; ++i)
-    {
-        if (isFiniteValue(x[i]))
-        {
-            lo = min(lo, x[i]);
-            hi = max(hi, x[i]);
-        }
-    }
-    if (hi.x() < lo.x())
-    {
-        lo = Zero;
-        hi = Zero;
-    }
-    const vector span = max(hi - lo, vector::uniform(VSMALL));
-    List<std::pair<uint64_t, label>> keys(n);
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
-    {
-        uint64_t c[3] = {0, 0, 0};
-        for (direction k = 0; k < dim_; ++k)
-        {
-            scalar s = (x[i][k] - lo[k])/span[k];
-            if (!(s >= 0)) s = 0;       // NaN too: the checks report it
-            if (!(s <= 1)) s = 1;
-            c[k] = uint64_t(s*2097151.0);
-        }
-        uint64_t key = 0;
-        for (int b = 20; b >= 0; --b)
-        {
-            for (direction k = 0; k < dim_; ++k)
-            {
-                key = (key << 1) | ((c[k] >> b) & 1);
-            }
-        }
-        keys[i] = std::make_pair(key, i);
-    }
-    // Sorted in parts in parallel, then merged (a total order: the result is
-    // the same for any number of parts)
-    auto less = [&](const std::pair<uint64_t, label>& a, const std::pair<uint64_t, label>& b)
-    {
-        return a.first < b.first || (a.first == b.first && ids[a.second] < ids[b.second]);
-    };
-    const label nParts = n > 20000 ? 4 : 1;
-    #pragma omp parallel for schedule(static)
-    for (label p = 0; p < nParts; ++p)
-    {
-        std::sort(keys.begin() + (n*p)/nParts, keys.begin() + (n*(p + 1))/nParts, less);
-    }
-    for (label width = 1; width < nParts; width *= 2)
-    {
-        #pragma omp parallel for schedule(static)
-        for (label p = 0; p < nParts; p += 2*width)
-        {
-            if (p + width < nParts)
-            {
-                std::inplace_merge
-                (
-                    keys.begin() + (n*p)/nParts,
-                    keys.begin() + (n*(p + width))/nParts,
-                    keys.begin() + (n*min(p + 2*width, nParts))/nParts,
-                    less
-                );
-            }
-        }
-    }
-    forAll(order_, k)
-    {
-        order_[k] = keys[k].second;
-    }
+    mortonOrder(x, ids, dim_, order_);
 
     // Leaves: runs of leafSize along the curve; then each level pairs the
     // nodes of the one below, up to the root (a linear bounding-volume tree)

@@ -45,96 +45,14 @@ SourceFiles
 #include "labelField.H"
 #include "DynamicList.H"
 #include "boundBox.H"
-#include "tensor.H"
+#include "periodicBox.H"
+#include "imageTransform.H"
 #include "Pair.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
-
-/*---------------------------------------------------------------------------*\
-                     Class periodicBox Declaration
-\*---------------------------------------------------------------------------*/
-
-//- Periodic directions: length L_k > 0 in a periodic direction, else 0
-struct periodicBox
-{
-    vector origin = Zero;
-    vector length = Zero;
-
-    bool any() const
-    {
-        return length.x() > 0 || length.y() > 0 || length.z() > 0;
-    }
-
-    //- Put a point back into the box [origin, origin + length)
-    inline void wrapPoint(point& p) const
-    {
-        for (direction k = 0; k < 3; ++k)
-        {
-            const scalar L = length[k];
-            if (L > 0)
-            {
-                const scalar o = origin[k];
-                while (p[k] < o) p[k] += L;
-                while (p[k] >= o + L) p[k] -= L;
-            }
-        }
-    }
-};
-
-
-/*---------------------------------------------------------------------------*\
-                     Class imageTransform Declaration
-\*---------------------------------------------------------------------------*/
-
-//- An image of the cloud: x -> A x + b with A orthogonal (the identity, a
-//  reflection in a symmetry plane, or a product of two) and b a shift
-//  (periodic lengths and the reflections' offsets)
-struct imageTransform
-{
-    tensor A = tensor::I;
-    vector b = Zero;
-    bool identityA = true;
-
-    inline point apply(const point& x) const
-    {
-        return identityA ? x + b : (A & x) + b;
-    }
-
-    inline vector applyVector(const vector& v) const
-    {
-        return identityA ? v : (A & v);
-    }
-
-    //- The inverse map, A^T (y - b)
-    inline point inverse(const point& y) const
-    {
-        return identityA ? y - b : (A.T() & (y - b));
-    }
-
-    //- Reflection in the plane through p with unit normal n
-    static imageTransform mirror(const point& p, const vector& n)
-    {
-        imageTransform t;
-        t.A = tensor::I - 2*(n*n);
-        t.b = 2*(p & n)*n;
-        t.identityA = false;
-        return t;
-    }
-
-    //- This after other: x -> this(other(x))
-    imageTransform after(const imageTransform& other) const
-    {
-        imageTransform t;
-        t.A = A & other.A;
-        t.b = (A & other.b) + b;
-        t.identityA = identityA && other.identityA;
-        return t;
-    }
-};
-
 
 /*---------------------------------------------------------------------------*\
                        Class neighbourSearch Declaration

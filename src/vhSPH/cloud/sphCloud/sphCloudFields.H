@@ -1,0 +1,64 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Description
+    The registry of particle fields: every field of a particle, declared
+    once, one line each.  sphCloud makes its members from this list, and
+    every job that goes over the fields of a particle reads it: sizing,
+    reordering in memory, reading a cloud, writing a time directory, and
+    (through the carried flag) moving particles between ranks and creating
+    or removing them.  Adding a particle field is one line here.
+
+    Columns: the value type, the member of sphCloud, the file name in
+    <time>/lagrangian/<cloud>/ (and its name in messages), what is done
+    with it (the flags of sphCloud::fieldFlag), and its initial value.
+      written   in every time directory the solver writes
+      initial   part of an initial cloud (sphSetParticles writes it; read
+                when present)
+      required  every cloud must have it (rho may be given as depth)
+      restart   part of the written state an exact restart needs (read
+                when present; a restart needs all of them)
+      carried   moves with its particle: reordering, transfer to another
+                rank, removal; the others are solved again each step
+      geometry  written as the cloud's positions file, with the cells
+
+    Per particle I (equation numbers of the paper):
+      - position x, velocity v (at the step, v^n), acceleration a^n
+      - mass m, density rho (for shallow water rho_w times the depth, 63)
+      - smoothing length h and the constant rho h^d = hConstant (8)
+      - densityRate (25) and that of the step before (the guess 57)
+      - pressure p, sound speed c, internal energy per unit mass pi (33)
+      - beta (24), wall correction Gamma (5)
+      - nNeighbours (within 2h), densityIterations, origId, origProcId
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef vhSPH_sphCloudFields_H
+#define vhSPH_sphCloudFields_H
+
+//    type    member             file name           flags                                  initial
+#define VHSPH_CLOUD_FIELDS(FIELD)                                                                  \
+FIELD(vector, position,          "positions",        geometry|written|initial|required|carried, Zero) \
+FIELD(vector, velocity,          "U",                written|initial|carried,                 Zero)  \
+FIELD(vector, acceleration,      "acceleration",     written|restart|carried,               Zero)  \
+FIELD(scalar, mass,              "mass",             written|initial|required|carried,        Zero)  \
+FIELD(scalar, density,           "rho",              written|initial|required|carried,        Zero)  \
+FIELD(scalar, smoothingLength,   "smoothingLength",  written|restart|carried,               Zero)  \
+FIELD(scalar, hConstant,         "hConstant",        carried,                               Zero)  \
+FIELD(scalar, densityRate,       "densityRate",      written|restart|carried,               Zero)  \
+FIELD(scalar, densityRateOld,    "densityRateOld",   written|restart|carried,               Zero)  \
+FIELD(scalar, pressure,          "p",                written,                               Zero)  \
+FIELD(scalar, soundSpeed,        "soundSpeed",       0,                                     Zero)  \
+FIELD(scalar, internalEnergy,    "internalEnergy",   0,                                     Zero)  \
+FIELD(scalar, beta,              "beta",             0,                                     Zero)  \
+FIELD(scalar, wallGamma,         "wallCorrection",   written,                               1.0)   \
+FIELD(label,  nNeighbours,       "nNeighbours",      written,                               Zero)  \
+FIELD(label,  densityIterations, "densityIterations", written,                              Zero)  \
+FIELD(label,  id,                "origId",           written|initial|carried,                 -1)    \
+FIELD(label,  origProcId,        "origProcId",       written|initial|carried,                 Zero)
+
+#endif
+
+// ************************************************************************* //
