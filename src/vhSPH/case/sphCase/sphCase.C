@@ -770,24 +770,9 @@ void Foam::sphCase::writeCloud()
 
 void Foam::sphCase::printTotals(const sphModel::totals& t) const
 {
-    const scalar E0 = initialTotals_.energy();
-    Info<< "Totals at time " << runTime_.timeName() << nl
-        << "    mass                " << t.mass << nl
-        << "    momentum            " << t.momentum << nl
-        << "    angular momentum    " << t.angularMomentum << nl
-        << "    kinetic energy      " << t.kinetic << nl
-        << "    internal energy     " << t.internal << nl
-        << "    potential energy    " << t.potential << nl
-        << "    wall contact energy " << t.wallContact << nl
-        << "    dissipated energy   " << t.dissipated << nl
-        << "    energy + dissipated " << t.energy() + t.dissipated;
-    if (mag(E0) > 0)
-    {
-        Info<< " (relative change " << (t.energy() + t.dissipated - E0)/mag(E0)
-            << ")";
-    }
-    Info<< nl
-        << "    wall crossings      " << wallCrossings_ << nl << endl;
+    Info<< "Totals at time " << runTime_.timeName() << nl;
+    sphModel::writeTotals(Info, t, initialTotals_.energy());
+    Info<< "    wall crossings      " << wallCrossings_ << nl << endl;
 }
 
 
@@ -838,11 +823,8 @@ void Foam::sphCase::setDeltaT()
     if (firstDeltaT_ == 0)
     {
         // The reference: the CFL step at the reference wave speed
-        const sphCloud& cl = model_->cloud();
-        scalar hMin = GREAT;
-        forAll(cl.smoothingLength, i) hMin = min(hMin, cl.smoothingLength[i]);
-        const scalar cRef = model_->eos().c(model_->eos().referenceDensity());
-        firstDeltaT_ = cRef > 0 && hMin < GREAT ? maxCo_*hMin/cRef : dt;
+        const scalar reference = model_->referenceDeltaT(maxCo_);
+        firstDeltaT_ = reference < GREAT ? reference : dt;
     }
     if (adjustTimeStep_ && dt < minDeltaTRatio_*firstDeltaT_)
     {
@@ -911,34 +893,16 @@ void Foam::sphCase::evolve()
         }
     }
 
+    model_->info(Info);
     const sphModel::stepStatistics& st = model_->statistics();
-    Info<< "Density: iterations mean " << st.meanIterations
-        << " max " << st.density.maxIterations
-        << ", neighbours min " << st.minNeighbours
-        << " mean " << st.meanNeighbours
-        << " max " << st.maxNeighbours;
-    if (st.nRebuilds)
-    {
-        Info<< ", list rebuilds " << st.nRebuilds;
-    }
-    if (st.density.nCapped)
-    {
-        Info<< ", at the largest h " << st.density.nCapped;
-    }
-    if (st.nMirrorSwaps)
-    {
-        Info<< ", put back behind mirrors " << st.nMirrorSwaps;
-    }
     if (st.nReflected)
     {
-        Info<< ", put back behind gamma walls " << st.nReflected;
         wallCrossings_ += st.nReflected;
         WarningInFunction
             << st.nReflected << " particle(s) were behind a gamma wall at time "
             << runTime_.timeName() << " and were put back (wallCrossing warn)"
             << endl;
     }
-    Info<< endl;
 
     checkStep();
 }
@@ -958,23 +922,8 @@ void Foam::sphCase::write()
         printTotals(model_->computeTotals());
 
         // Where the time went since the last write
+        model_->writeTimes(Info, output);
         sphModel::phaseTimes& pt = model_->times();
-        if (pt.steps)
-        {
-            const scalar total =
-                pt.search + pt.density + pt.forces + pt.integration + output;
-            Info<< "Timing of " << pt.steps << " steps since the last write"
-                << " (wall-clock s per step): search " << pt.search/pt.steps
-                << ", density " << pt.density/pt.steps
-                << ", forces " << pt.forces/pt.steps
-                << ", integration " << pt.integration/pt.steps
-                << ", output " << output/pt.steps
-                << "; total " << total/pt.steps
-                << "; particle-steps/s " << pt.particleSteps/max(total, VSMALL)
-                << "; Newton-Raphson corrections per particle-step "
-                << scalar(pt.iterations)/max(pt.particleSteps, label(1))
-                << nl << endl;
-        }
         pt.reset();
     }
 }

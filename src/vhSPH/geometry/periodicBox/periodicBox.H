@@ -8,17 +8,26 @@ Class
 
 Description
     The periodic directions of a case: a box [origin, origin + length) with
-    length L_k > 0 in each periodic direction k (0 elsewhere).
+    length L_k > 0 in each periodic direction k (0 elsewhere), from the
+    sub-dictionary periodic of sphProperties:
+    \verbatim
+        periodic
+        {
+            y   1;              // a length, from the domain's lower bound
+            x   (0 2);          // or a range (min max)
+        }
+    \endverbatim
 
 SourceFiles
-    periodicBox.H
+    periodicBox.C
 
 \*---------------------------------------------------------------------------*/
 
 #ifndef vhSPH_periodicBox_H
 #define vhSPH_periodicBox_H
 
-#include "vector.H"
+#include "boundBox.H"
+#include "dictionary.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -34,6 +43,15 @@ struct periodicBox
 {
     vector origin = Zero;
     vector length = Zero;
+
+    //- From the sub-dictionary periodic of dict (none when absent), for a
+    //- domain of the given bounds and dim directions of motion
+    static periodicBox read
+    (
+        const dictionary& dict,
+        const boundBox& bounds,
+        const label dim
+    );
 
     bool any() const
     {

@@ -11,6 +11,7 @@
 namespace Foam
 {
     defineTypeNameAndDebug(sphInteractions, 0);
+    defineRunTimeSelectionTable(sphInteractions, kernel);
 }
 
 

@@ -15,19 +15,23 @@ Description
                          (42), and the density rate (25)
       - newtonianViscosity  -T_vis/m from the dissipative potential
                          (43)-(48) with linearly consistent (corrected)
-                         gradients
+                         gradients (newtonianTerms.H)
       - artificialViscosity Monaghan (1992) pair viscosity (not from the
-                         paper), for bores and shocks
+                         paper), for bores and shocks (monaghanPi.H)
+      - interpolate      Shepard SPH interpolation at query points
+                         (sphPointInterpolation)
 
-    The lists run over the particles and their mirror ghosts (sphGhosts).
+    The lists run over the particles and their mirror ghosts (sphGhosts);
+    neighbourDecoder says what each entry stands for.
 
-    Created by the kernel (sphKernel::newInteractions); the implementation
+    Selected for a kernel by New(kernel): the implementation
     sphInteractionsImpl<Shape> is a template on the kernel shape and
-    dimension, so that the kernel is inlined in every loop.
+    dimension, so that the kernel is inlined in every loop, and each shape
+    registers its three dimensions (makeSphInteractions.H).
 
 SourceFiles
     sphInteractions.C
-    sphInteractionsImpl.H
+    sphInteractionsNew.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -35,10 +39,14 @@ SourceFiles
 #define vhSPH_sphInteractions_H
 
 #include "sphCloud.H"
+#include "pointField.H"
 #include "neighbourSearch.H"
 #include "wallContacts.H"
 #include "wallCorrection.H"
 #include "sphGhosts.H"
+#include "sphKernel.H"
+#include "runTimeSelectionTables.H"
+#include "boolList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -109,6 +117,30 @@ struct densityStatistics
 };
 
 
+//- Values interpolated at query points (sphPointInterpolation)
+struct pointValues
+{
+    //- sum_J V_J W_J: about 1 in the fluid, 0 away from it
+    scalarField volumeFraction;
+
+    //- Shepard-normalised density, pressure, smoothing length, velocity
+    scalarField density;
+    scalarField pressure;
+    scalarField smoothingLength;
+    vectorField velocity;
+
+    //- Zero values at n points
+    void setSize(const label n)
+    {
+        volumeFraction.setSize(n, Zero);
+        density.setSize(n, Zero);
+        pressure.setSize(n, Zero);
+        smoothingLength.setSize(n, Zero);
+        velocity.setSize(n, Zero);
+    }
+};
+
+
 /*---------------------------------------------------------------------------*\
                        Class sphInteractions Declaration
 \*---------------------------------------------------------------------------*/
@@ -121,9 +153,28 @@ public:
     TypeName("sphInteractions");
 
 
+    // Declare run-time constructor selection table: one entry per kernel
+    // shape and dimension, named <kernel><dim> (cubicSpline2, ...)
+
+        declareRunTimeSelectionTable
+        (
+            autoPtr,
+            sphInteractions,
+            kernel,
+            (),
+            ()
+        );
+
+
     // Constructors
 
         sphInteractions() = default;
+
+
+    // Selectors
+
+        //- The loops compiled for the kernel's shape in its dimension
+        static autoPtr<sphInteractions> New(const sphKernel& kernel);
 
 
     //- Destructor
@@ -167,9 +218,9 @@ public:
             const pairViscosity& viscosity = pairViscosity()
         ) const = 0;
 
-        //- Add -T_vis/m of a Newtonian fluid of kinematic viscosity nu,
-        //- for the velocities U, to accel.  Returns the dissipation rate
-        //- 2 pi_dis = sum_I v_I . T_vis_I >= 0.
+        //- Add -T_vis/m (48) of a Newtonian fluid of kinematic viscosity
+        //- nu, for the velocities U, to accel.  Returns the dissipation
+        //- rate 2 pi_dis = sum_I v_I . T_vis_I >= 0.
         virtual scalar newtonianViscosity
         (
             const sphCloud& cloud,
@@ -193,8 +244,8 @@ public:
             vectorField& accel
         ) const = 0;
 
-        //- Dissipative potential pi_dis = sum m nu d':d' for velocities U
-        //- (for tests of T_vis = d pi_dis/d v)
+        //- Dissipative potential pi_dis = sum m nu d':d' (44, 45) for
+        //- velocities U (for tests of T_vis = d pi_dis/d v)
         virtual scalar dissipativePotential
         (
             const sphCloud& cloud,
@@ -202,6 +253,20 @@ public:
             const sphGhosts& ghosts,
             const scalar nu,
             const vectorField& U
+        ) const = 0;
+
+        //- At the query points the lists were built with (after the
+        //- particles and their ghosts; see neighbourSearch::build), the
+        //- Shepard-normalised interpolation of the particle fields and the
+        //- volume fraction, zero at the points marked skip (behind a wall)
+        virtual void interpolate
+        (
+            const sphCloud& cloud,
+            const neighbourSearch& neighbours,
+            const sphGhosts& ghosts,
+            const pointField& points,
+            const boolList& skip,
+            pointValues& values
         ) const = 0;
 };
 

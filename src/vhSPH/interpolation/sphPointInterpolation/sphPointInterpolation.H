@@ -17,7 +17,9 @@ Description
 
     One tree search over particles, ghosts and points, the points with
     radius 0, so that each point lists the particles within their own
-    kernel radius of it: O(N log N) for any number of points.
+    kernel radius of it: O(N log N) for any number of points.  The sums are
+    the pair-loop engine's (sphInteractions::interpolate), with the kernel
+    inlined.
 
 SourceFiles
     sphPointInterpolation.C
@@ -27,8 +29,7 @@ SourceFiles
 #ifndef vhSPH_sphPointInterpolation_H
 #define vhSPH_sphPointInterpolation_H
 
-#include "pointField.H"
-#include "scalarField.H"
+#include "sphInteractions.H"
 #include "wordList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -43,20 +44,13 @@ class sphModel;
 \*---------------------------------------------------------------------------*/
 
 class sphPointInterpolation
+:
+    public pointValues
 {
 public:
 
     //- The fields it gives
     static const wordList names;
-
-
-    // Public Data: the values at the points
-
-        scalarField volumeFraction;
-        scalarField density;
-        scalarField pressure;
-        scalarField smoothingLength;
-        vectorField velocity;
 
 
     // Constructors

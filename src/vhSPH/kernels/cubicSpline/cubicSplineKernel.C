@@ -4,12 +4,12 @@
   License: GNU General Public License v3 or later (see COPYING)
 
 Description
-    The cubicSpline kernel (kernelShapes::cubicSpline) in the sphKernel table, with its
-    pair-loop engines for 1, 2 and 3 dimensions.
+    The cubicSpline kernel (kernelShapes::cubicSpline) in the sphKernel table; its pair
+    loops are in interactions/makeSphInteractions.
 
 \*---------------------------------------------------------------------------*/
 
-#include "kernelModelTemplates.H"
+#include "kernelModel.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 

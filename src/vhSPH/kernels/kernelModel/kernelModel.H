@@ -8,11 +8,11 @@ Class
 
 Description
     The sphKernel of a kernel shape (kernelShapes.H) in 1, 2 or 3 dimensions.
-    Its pair-loop engine is sphInteractionsImpl<Shape<d>>, compiled for each
-    dimension.  makeSphKernel(Shape, name) adds a shape to the selection table.
+    makeSphKernel(Shape, name) adds a shape to the selection table; its pair
+    loops are selected apart (sphInteractions::New, makeSphInteractions).
 
 SourceFiles
-    kernelModel.C
+    kernelModel.H
 
 \*---------------------------------------------------------------------------*/
 
@@ -80,8 +80,6 @@ public:
               : dim_ == 2 ? Shape<2>::df(q)
               : Shape<3>::df(q);
         }
-
-        virtual autoPtr<sphInteractions> newInteractions() const;
 };
 
 

@@ -49,6 +49,14 @@ namespace kernelShapes
 //- Support radius in units of h, common to every kernel here
 constexpr scalar supportRadius = 2.0;
 
+//- Whether a neighbour at squared distance r2 lies in the support of a
+//- kernel of smoothing length h: r < 2h
+inline bool inSupport(const scalar r2, const scalar h)
+{
+    const scalar R = supportRadius*h;
+    return r2 < R*R;
+}
+
 
 /*---------------------------------------------------------------------------*\
                          Struct cubicSpline Declaration

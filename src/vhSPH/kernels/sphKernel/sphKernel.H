@@ -15,9 +15,9 @@ Description
 
     W(r, h) = sigma_d f(r/h)/h^d with support 2h (eq. 14).  The virtual
     functions here serve set-up work (wall-correction tables, tests,
-    diagnostics).  The particle loops never call them: the kernel creates the
-    pair-loop engine (sphInteractions), which is a template on the shape, so
-    that the shape is inlined and chosen once per run.
+    diagnostics).  The particle loops never call them: their engine
+    (sphInteractions::New(kernel)) is a template on the shape, so that the
+    shape is inlined and chosen once per run.
 
 SourceFiles
     sphKernel.C
@@ -30,13 +30,12 @@ SourceFiles
 #include "autoPtr.H"
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
+#include "kernelShapes.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
-
-class sphInteractions;
 
 /*---------------------------------------------------------------------------*\
                           Class sphKernel Declaration
@@ -101,7 +100,7 @@ public:
         //- Support radius in units of h
         static constexpr scalar supportRadius()
         {
-            return 2;
+            return kernelShapes::supportRadius;
         }
 
         //- Normalisation sigma_d
@@ -121,9 +120,6 @@ public:
 
         //- dW/dh  (eq. 17)
         scalar dWdh(const scalar r, const scalar h) const;
-
-        //- The pair-loop engine for this kernel and dimension
-        virtual autoPtr<sphInteractions> newInteractions() const = 0;
 };
 
 

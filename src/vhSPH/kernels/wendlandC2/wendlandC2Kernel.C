@@ -4,12 +4,12 @@
   License: GNU General Public License v3 or later (see COPYING)
 
 Description
-    The wendlandC2 kernel (kernelShapes::wendlandC2) in the sphKernel table, with its
-    pair-loop engines for 1, 2 and 3 dimensions.
+    The wendlandC2 kernel (kernelShapes::wendlandC2) in the sphKernel table; its pair
+    loops are in interactions/makeSphInteractions.
 
 \*---------------------------------------------------------------------------*/
 
-#include "kernelModelTemplates.H"
+#include "kernelModel.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 

@@ -4,12 +4,12 @@
   License: GNU General Public License v3 or later (see COPYING)
 
 Description
-    The wendlandC4 kernel (kernelShapes::wendlandC4) in the sphKernel table, with its
-    pair-loop engines for 1, 2 and 3 dimensions.
+    The wendlandC4 kernel (kernelShapes::wendlandC4) in the sphKernel table; its pair
+    loops are in interactions/makeSphInteractions.
 
 \*---------------------------------------------------------------------------*/
 
-#include "kernelModelTemplates.H"
+#include "kernelModel.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 

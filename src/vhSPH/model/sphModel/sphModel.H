@@ -10,30 +10,21 @@ Description
     The method of Bonet and Rodriguez-Paz (2005) on a particle cloud,
     independent of any mesh: the models chosen in sphProperties, the cloud,
     its neighbour and wall-contact lists, and one time step in the paper's
-    order (section 7):
+    order (section 7), each part a function of its own:
 
-        kick    v(n+1/2) = v(n) + dt/2 a(n)                 (59, 61)
-        drift   x(n+1)   = x(n) + dt v(n+1/2)               (60)
-        guess   rho(0)   = rho(n) exp(dt rhoDot/rho)        (57), with
-                the rate at the half step extrapolated from this step's
-                and the last (second order; the paper's form is first)
-        search  neighbour lists and wall contacts, radius 2h(1 + margin)
-        density Newton-Raphson to tolerance, h = h(rho), beta (51-58, 24)
-        state   p, c, pi from the equation of state         (33)
-        forces  a(n+1) = g - (T + T_vis)/m                  (41, 42, 48, 49)
-        kick    v(n+1) = v(n+1/2) + dt/2 a(n+1)
-
-    The gamma walls hold the fluid by the contact force (42), which is weak:
-    to first order a uniform fluid at rest is pulled towards a gamma wall
-    (the neighbours of a particle that moves towards the wall lose density,
-    and nothing stands for the fluid behind the wall that a mirror image
-    would give).  A short-range contact barrier (not from the paper) keeps
-    particles off the wall: the potential, per unit mass,
-        phi(y) = K (r0/y - 1)^2   for y < r0,  0 beyond,
-    with r0 = wallBarrier h_ref and K = c(rho_ref)^2 (the equation of
-    state's reference), so that it acts only on a particle within a quarter
-    of h of the wall, grows without bound at the wall, and is part of the
-    energy (the forces stay its exact derivative).
+        kick      v(n+1/2) = v(n) + dt/2 a(n)                 (59, 61)
+        drift     x(n+1)   = x(n) + dt v(n+1/2)               (60)
+        boundary  particles behind mirrors put back, periodic wrap, the
+                  domain check
+        predict   rho(0)   = rho(n) exp(dt rhoDot/rho)        (57), with
+                  the rate at the half step extrapolated from this step's
+                  and the last (second order; the paper's form is first)
+        search    neighbour lists and wall contacts, radius 2h(1 + margin)
+        density   Newton-Raphson to tolerance, h = h(rho), beta (51-58, 24)
+        state     p, c, pi from the equation of state         (33)
+        forces    a(n+1) = g - (T + T_vis)/m                  (41, 42, 48, 49)
+                  with the contact barrier of gamma walls (contactBarrier)
+        kick      v(n+1) = v(n+1/2) + dt/2 a(n+1)
 
     which is the leap-frog (59)-(61) with variable steps written as
     kick-drift-kick: the same positions and half-step velocities, with
@@ -51,9 +42,11 @@ Description
         {
             tolerance       1e-13;       // relative residual (58) [1e-13]
             maxIterations   25;          // [25]
+            maxHRatio       100;         // h cap over h(rho_ref) [100]
         }
         neighbourMargin  0.02;           // list radius 2h(1 + margin) [0.02]
         wallBarrier      0.25;           // contact barrier reach / h [0.25]; 0: none
+        reorderInterval  10;             // Morton re-sort every N steps [10]
         equationOfState  { type shallowWater; rhoW 1000; }
         dissipation      { type none; }  // [none]
         periodic         { y 1; }        // direction: length or (min max)
@@ -61,6 +54,7 @@ Description
 
 SourceFiles
     sphModel.C
+    sphModelStep.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -73,6 +67,7 @@ SourceFiles
 #include "equationOfState.H"
 #include "sphDissipation.H"
 #include "sphWalls.H"
+#include "contactBarrier.H"
 #include "neighbourSearch.H"
 #include "boundBox.H"
 
@@ -91,7 +86,7 @@ class sphModel
 {
 public:
 
-    //- Totals of the cloud
+    //- Totals of the cloud (summed over processors)
     struct totals
     {
         scalar mass = 0;
@@ -163,15 +158,14 @@ private:
         //- Density controls
         densityControls densityControls_;
 
+        //- The contact barrier of gamma walls
+        contactBarrier barrier_;
+
         //- h0 over the particle's own length (m/rho)^(1/d)
         scalar hRatio_;
 
         //- Relative margin of the list radius over 2h
         scalar neighbourMargin_;
-
-        //- Contact barrier: reach over h (0: none) and energy scale K
-        scalar barrierFraction_;
-        scalar barrierK_;
 
         //- Gravity (constant/g) and its part in the directions of motion
         vector g_;
@@ -182,6 +176,9 @@ private:
 
         //- The particles
         sphCloud cloud_;
+
+        //- The velocity at the half step, v(n+1/2), during a step
+        vectorField halfStepVelocity_;
 
         //- Neighbour lists, mirror ghosts, wall contacts and the radii they
         //- used
@@ -227,29 +224,40 @@ private:
             return p;
         }
 
-        //- Every reorderInterval steps, store the particles along a Morton
-        //- curve (memory locality only)
-        void reorderParticles();
+        // The parts of a step, in order (sphModelStep.C)
 
-        //- Lists for the current positions and smoothing lengths
-        void buildLists();
+            //- Every reorderInterval steps, store the particles along a
+            //- Morton curve (memory locality only)
+            void reorderParticles();
 
-        //- Solve the density (rebuilding lists while h outgrows them), then
-        //- the equation of state
-        void solveDensity();
+            //- v(n+1/2) = v(n) + dt/2 a(n), x(n+1) = x(n) + dt v(n+1/2)
+            //- (59)-(61)
+            void kickAndDrift(const scalar dt);
 
-        //- Accelerations and density rates from the current state; U is
-        //- the velocity for the dissipation and the density rate
-        void computeAccelerations(const vectorField& U);
+            //- Particles behind mirrors (and, when crossings are only
+            //- warned about, behind gamma walls) put back; periodic wrap.
+            //- False when a particle left the domain (stats_.outside)
+            bool applyBoundaries();
 
-        //- Neighbour statistics
-        void collectStatistics();
+            //- The first guess of the density from its rate (57), and h
+            void predictDensity(const scalar dt);
 
-        //- Reach r0 of the contact barrier for particle i
-        inline scalar barrierReach(const label i) const;
+            //- Lists for the current positions and smoothing lengths
+            void buildLists();
 
-        //- Add the barrier's acceleration; return its energy
-        scalar addBarrier(vectorField& accel) const;
+            //- Solve the density (rebuilding lists while h outgrows them),
+            //- then the equation of state
+            void solveDensity();
+
+            //- Accelerations and density rates from the current state; U
+            //- is the velocity for the dissipation and the density rate
+            void computeAccelerations(const vectorField& U);
+
+            //- v(n+1) = v(n+1/2) + dt/2 a(n+1)
+            void kick(const scalar dt);
+
+            //- Neighbour statistics
+            void collectStatistics();
 
 
 public:
@@ -285,6 +293,7 @@ public:
             const equationOfState& eos() const { return *eos_; }
             const sphDissipation& dissipation() const { return *dissipation_; }
             const sphWalls& walls() const { return walls_; }
+            const contactBarrier& barrier() const { return barrier_; }
             const periodicBox& periodic() const { return periodic_; }
             const neighbourSearch& search() const { return search_; }
             const wallContacts& contacts() const { return contacts_; }
@@ -328,9 +337,17 @@ public:
             //- (statistics().outside)
             bool step(const scalar dt);
 
-            //- Stable step (62): maxCo min_I h_I/(c_I + |v_I|), and the
-            //- dissipation's explicit limit
+            //- Stable step (62): maxCo min_I h_I/(c_I + |v_I|), the contact
+            //- barrier's limit, and the dissipation's explicit limit
             scalar stableDeltaT(const scalar maxCo) const;
+
+            //- The step (62) of the cloud at rest at the reference density:
+            //- maxCo h_min/c(rho_ref), the scale a collapsing step is
+            //- measured against
+            scalar referenceDeltaT(const scalar maxCo) const;
+
+
+        // Totals and diagnostics
 
             //- Totals of mass, momentum, angular momentum (about the origin)
             //- and energies at the step
@@ -340,11 +357,25 @@ public:
             //- with the contact barrier's energy
             scalar internalEnergy() const;
 
-            //- Energy of the contact barrier in the current state
-            scalar barrierEnergy() const;
-
             //- Bytes per particle held by the cloud, lists and contacts
             scalar bytesPerParticle() const;
+
+            //- The log line of the last step: iterations, neighbours, and
+            //- what the boundaries did
+            void info(Ostream& os) const;
+
+            //- The totals, with the change of energy + dissipated energy
+            //- relative to E0 (when E0 is not zero)
+            static void writeTotals
+            (
+                Ostream& os,
+                const totals& t,
+                const scalar E0
+            );
+
+            //- Where the time of the steps since the last reset went, with
+            //- the seconds of output over them
+            void writeTimes(Ostream& os, const scalar output) const;
 };
 
 

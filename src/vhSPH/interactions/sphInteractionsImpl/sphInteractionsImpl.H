@@ -1,0 +1,207 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Class
+    Foam::sphInteractionsImpl
+
+Description
+    The pair loops of sphInteractions for one kernel shape in its dimension
+    (Shape = kernelShapes::cubicSpline<2>, ...), one file per loop.  Every
+    loop is over particles I (in parallel) and their neighbours J, writes
+    only data of I, and sums in the order of the neighbour lists, so
+    results do not depend on the number of threads.  neighbourDecoder says
+    what each list entry stands for; kernelShapes::inSupport whether it lies
+    in a kernel's support.
+
+    Notation: d = x_J - x_I (minimum image), r = |d|,
+    w_IJ = (dW/dr)/r (r, h_I), Q_I = beta_I p_I/rho_I^2.
+
+SourceFiles
+    sphInteractionsImplDensity.C
+    sphInteractionsImplForces.C
+    sphInteractionsImplViscosity.C
+    sphInteractionsImplArtificialViscosity.C
+    sphInteractionsImplPoints.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef vhSPH_sphInteractionsImpl_H
+#define vhSPH_sphInteractionsImpl_H
+
+#include "sphInteractions.H"
+#include "neighbourDecoder.H"
+#include "kernelShapes.H"
+#include <Eigen/Dense>
+#include <vector>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                    Class sphInteractionsImpl Declaration
+\*---------------------------------------------------------------------------*/
+
+template<class Shape>
+class sphInteractionsImpl
+:
+    public sphInteractions
+{
+    // Private Typedefs
+
+        static constexpr int Dim = Shape::dim;
+        typedef kernelShapes::kernelFunctions<Shape> K;
+        typedef Eigen::Matrix<scalar, Dim, Dim> Matrix;
+        typedef Eigen::Matrix<scalar, Dim, 1> Vector;
+
+
+    // Private Member Functions
+
+        //- |d|^2 in the first Dim directions
+        static inline scalar magSqr(const vector& d)
+        {
+            scalar r2 = d.x()*d.x();
+            if (Dim > 1) r2 += d.y()*d.y();
+            if (Dim > 2) r2 += d.z()*d.z();
+            return r2;
+        }
+
+        static inline Vector toEigen(const vector& v)
+        {
+            Vector e;
+            for (int k = 0; k < Dim; ++k) e(k) = v[k];
+            return e;
+        }
+
+        //- Add to each particle what its ghosts feel, (dG/dx)^T f_g
+        static void transferGhostForces
+        (
+            const sphGhosts& ghosts,
+            const vectorField& ghostForce,
+            vectorField& accel
+        );
+
+        //- Corrected-gradient matrix B_I = M_I^-1 and viscous stress term
+        //- S_I = 2 m_I nu d'_I of every particle (eqs. 44-47)
+        void viscousStress
+        (
+            const sphCloud& cloud,
+            const neighbourSearch& neighbours,
+            const sphGhosts& ghosts,
+            const scalar nu,
+            const vectorField& U,
+            std::vector<Matrix>& B,
+            std::vector<Matrix>& S,
+            scalarField& potential
+        ) const;
+
+
+public:
+
+    //- Runtime type information (the name is set by makeSphInteractions)
+    TypeName("sphInteractionsImpl");
+
+
+    // Constructors
+
+        sphInteractionsImpl() = default;
+
+
+    //- Destructor
+    virtual ~sphInteractionsImpl() = default;
+
+
+    // Member Functions
+
+        virtual label dim() const
+        {
+            return Dim;
+        }
+
+        virtual densityStatistics solveDensity
+        (
+            sphCloud& cloud,
+            const neighbourSearch& neighbours,
+            const sphGhosts& ghosts,
+            const wallContacts& contacts,
+            const wallCorrection& correction,
+            const densityControls& controls,
+            const scalarField& searchRadius
+        ) const;
+
+        virtual scalar internalForces
+        (
+            const sphCloud& cloud,
+            const neighbourSearch& neighbours,
+            const sphGhosts& ghosts,
+            const wallContacts& contacts,
+            const wallCorrection& correction,
+            vectorField& accel,
+            scalarField& rhoDot,
+            const pairViscosity& viscosity
+        ) const;
+
+        virtual scalar newtonianViscosity
+        (
+            const sphCloud& cloud,
+            const neighbourSearch& neighbours,
+            const sphGhosts& ghosts,
+            const scalar nu,
+            const vectorField& U,
+            vectorField& accel
+        ) const;
+
+        virtual scalar artificialViscosity
+        (
+            const sphCloud& cloud,
+            const neighbourSearch& neighbours,
+            const sphGhosts& ghosts,
+            const scalar alpha,
+            const scalar beta,
+            const vectorField& U,
+            vectorField& accel
+        ) const;
+
+        virtual scalar dissipativePotential
+        (
+            const sphCloud& cloud,
+            const neighbourSearch& neighbours,
+            const sphGhosts& ghosts,
+            const scalar nu,
+            const vectorField& U
+        ) const;
+
+        virtual void interpolate
+        (
+            const sphCloud& cloud,
+            const neighbourSearch& neighbours,
+            const sphGhosts& ghosts,
+            const pointField& points,
+            const boolList& skip,
+            pointValues& values
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "sphInteractionsImplDensity.C"
+    #include "sphInteractionsImplForces.C"
+    #include "sphInteractionsImplViscosity.C"
+    #include "sphInteractionsImplArtificialViscosity.C"
+    #include "sphInteractionsImplPoints.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,243 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Description
+    sphInteractionsImpl::solveDensity: Newton-Raphson on the density with
+    h = h(rho), eqs. (51)-(58), beta of eq. (24) with the wall term of (55).
+
+\*---------------------------------------------------------------------------*/
+
+#include "particleRelations.H"
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class Shape>
+Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
+(
+    sphCloud& cloud,
+    const neighbourSearch& neighbours,
+    const sphGhosts& ghosts,
+    const wallContacts& contacts,
+    const wallCorrection& correction,
+    const densityControls& controls,
+    const scalarField& searchRadius
+) const
+{
+    const label n = cloud.size();
+    const vectorField& x = cloud.position;
+    const scalarField& m = cloud.mass;
+    const neighbourDecoder nbr(x, ghosts, neighbours);
+
+    scalarField& rho = cloud.density;
+    scalarField& h = cloud.smoothingLength;
+    const scalarField& C = cloud.hConstant;
+
+    // Relative residual left at each particle
+    scalarField residual(n, Zero);
+
+    const scalar f0 = Shape::f(0);
+    const scalar qMax = kernelShapes::supportRadius;
+    const bool variableH = controls.variableH;
+    const scalar tol = controls.tolerance;
+    const label maxIter = controls.maxIterations;
+
+    // A Newton correction below this is taken without checking its residual
+    const scalar acceptStep = 0.1*std::sqrt(tol);
+
+    const scalar maxHRatio = controls.maxHRatio;
+    const scalar rhoRef = controls.referenceDensity;
+    List<char> cappedFlag(n, char(0));
+
+    neighbours.forAllParticles
+    (
+        [&](const label i, const label* nbrs, const label nNbrs)
+        {
+            if (i >= n)
+            {
+                return;     // a ghost: it takes its parent's density
+            }
+            const point xi = x[i];
+            scalar rhoi = rho[i];
+            const scalar hMax = maxHRatio*particleRelations::hFromDensity<Dim>(C[i], rhoRef);
+            bool capped = variableH && particleRelations::hFromDensity<Dim>(C[i], rhoi) > hMax;
+            scalar hi =
+                capped ? hMax : variableH ? particleRelations::hFromDensity<Dim>(C[i], rhoi) : h[i];
+            scalar S = 0, alpha = 0, Gamma = 1, hdGammadh = 0;
+            label iter = 0;
+            label count = 0;
+
+            // The distances and masses of the neighbours, once: the
+            // Newton-Raphson sweeps then run over contiguous arrays
+            thread_local std::vector<scalar> nbrR, nbrM;
+            if (label(nbrR.size()) < nNbrs)
+            {
+                nbrR.resize(2*nNbrs);
+                nbrM.resize(2*nNbrs);
+            }
+            scalar* __restrict__ nbrRp = nbrR.data();
+            scalar* __restrict__ nbrMp = nbrM.data();
+            for (label k = 0; k < nNbrs; ++k)
+            {
+                vector d;
+                label g;
+                const label p = nbr.decode<Dim>(nbrs[k], xi, d, g);
+                nbrRp[k] = std::sqrt(magSqr(d));
+                nbrMp[k] = m[p];
+            }
+
+            for (;;)
+            {
+                const scalar invH = 1/hi;
+
+                // Sums of m f, m r f' and m r ((d+1) f' + q f'') for S, alpha
+                // and d alpha/dh (eqs. 6, 21), self included; the kernel is
+                // zero beyond its support, so the sums need no branch
+                scalar sumF = 0;
+                scalar sumRdF = 0;
+                scalar sumD2 = 0;
+                scalar nInSupport = 0;
+                #pragma omp simd reduction(+:sumF, sumRdF, sumD2, nInSupport)
+                for (label k = 0; k < nNbrs; ++k)
+                {
+                    const scalar r = nbrRp[k];
+                    const scalar qr = r*invH;
+                    const scalar q = qr < qMax ? qr : qMax;
+                    scalar f, df;
+                    Shape::fdf(q, f, df);
+                    const scalar mk = nbrMp[k];
+                    const scalar mr = mk*r;
+                    sumF += mk*f;
+                    sumRdF += mr*df;
+                    sumD2 += mr*((Dim + 1)*df + q*Shape::d2f(q));
+                    nInSupport += qr < qMax ? scalar(1) : scalar(0);
+                }
+                sumF += m[i]*f0;
+                count = label(nInSupport);
+                const scalar sigmaHd = Shape::sigma()*K::powDim(invH);
+                S = sigmaHd*sumF;
+                alpha = -sigmaHd*invH*sumRdF;
+
+                contacts.gamma(correction, i, invH, Gamma, hdGammadh);
+
+                if (!variableH || capped)
+                {
+                    rhoi = S/Gamma;
+                    residual[i] = 0;
+                    if (capped && particleRelations::hFromDensity<Dim>(C[i], rhoi) < hMax)
+                    {
+                        // back below the cap: solve with h = h(rho)
+                        capped = false;
+                        hi = particleRelations::hFromDensity<Dim>(C[i], rhoi);
+                        ++iter;
+                        continue;
+                    }
+                    break;
+                }
+
+                // Residual (51) and convergence (58)
+                const scalar R = Gamma*rhoi - S;
+                residual[i] = mag(R)/rhoi;
+                if (residual[i] <= tol || iter >= maxIter)
+                {
+                    break;
+                }
+
+                // Newton-Raphson (53) with dR/drho of (55)
+                const scalar dRdrho =
+                    -hdGammadh/Dim + alpha/(rhoi*Dim) + Gamma - S/rhoi;
+                scalar rhoNew = rhoi - R/dRdrho;
+
+                // Safeguard: at most a factor of 2 per iteration
+                bool guarded = false;
+                if (!(rhoNew > 0.5*rhoi)) { rhoNew = 0.5*rhoi; guarded = true; }
+                if (!(rhoNew < 2*rhoi)) { rhoNew = 2*rhoi; guarded = true; }
+
+                const scalar step = mag(rhoNew - rhoi)/rhoi;
+                const scalar hNew = particleRelations::hFromDensity<Dim>(C[i], rhoNew);
+                ++iter;
+
+                if (!guarded && step <= acceptStep)
+                {
+                    // A correction this small leaves, Newton-Raphson being
+                    // quadratic, a residual below tol/100: take it without
+                    // another sweep, with alpha advanced to the new h to
+                    // second order and Gamma evaluated there
+                    const scalar dAlphadh = sigmaHd*invH*invH*sumD2;
+                    alpha += dAlphadh*(hNew - hi);
+                    rhoi = rhoNew;
+                    hi = hNew;
+                    contacts.gamma(correction, i, 1/hi, Gamma, hdGammadh);
+                    residual[i] = 0.01*tol*sqr(step/acceptStep);
+                    break;
+                }
+
+                rhoi = rhoNew;
+                hi = hNew;
+                if (hi > hMax)
+                {
+                    capped = true;
+                    hi = hMax;
+                }
+            }
+
+            rho[i] = rhoi;
+            h[i] = hi;
+            cloud.wallGamma[i] = Gamma;
+            cloud.nNeighbours[i] = count;
+            cloud.densityIterations[i] = iter;
+
+            // beta (eq. 24 with y gamma'/h as in (55)); 1/Gamma for constant h
+            cloud.beta[i] =
+                variableH && !capped
+              ? 1/(-hdGammadh/Dim + alpha/(rhoi*Dim))
+              : 1/Gamma;
+            cappedFlag[i] = capped;
+        }
+    );
+
+    // Statistics, in particle order
+    densityStatistics stats;
+    for (label i = 0; i < n; ++i)
+    {
+        const label iter = cloud.densityIterations[i];
+        stats.totalIterations += iter;
+        stats.maxIterations = max(stats.maxIterations, iter);
+
+        if (variableH && !(residual[i] <= tol))
+        {
+            if (stats.nUnconverged == 0 || residual[i] > stats.worstResidual)
+            {
+                stats.firstUnconverged = i;
+                stats.worstResidual = residual[i];
+            }
+            ++stats.nUnconverged;
+        }
+        if (!(rho[i] > 0) || !std::isfinite(rho[i]) || !std::isfinite(cloud.beta[i]))
+        {
+            if (stats.nInvalid == 0)
+            {
+                stats.firstInvalid = i;
+            }
+            ++stats.nInvalid;
+        }
+        if
+        (
+            variableH
+         && kernelShapes::supportRadius*h[i] > searchRadius[i]*(1 + 1e-12)
+        )
+        {
+            ++stats.nOutOfReach;
+        }
+        if (cappedFlag[i])
+        {
+            ++stats.nCapped;
+        }
+    }
+
+    return stats;
+}
+
+
+// ************************************************************************* //

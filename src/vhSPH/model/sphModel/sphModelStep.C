@@ -1,0 +1,353 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Description
+    sphModel::step and its parts, in the order of a step (see sphModel.H).
+
+\*---------------------------------------------------------------------------*/
+
+#include "sphModel.H"
+#include "particleRelations.H"
+#include "mortonOrder.H"
+#include "finiteValues.H"
+#include "scopedTimer.H"
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::sphModel::step(const scalar dt)
+{
+    {
+        scopedTimer timer(times_.integration);
+        reorderParticles();
+        kickAndDrift(dt);
+        if (!applyBoundaries())
+        {
+            return false;
+        }
+        predictDensity(dt);
+    }
+    {
+        scopedTimer timer(times_.search);
+        buildLists();
+    }
+    {
+        scopedTimer timer(times_.density);
+        solveDensity();
+    }
+    const scalar rateOld = dissipationRate_;
+    {
+        // Forces at the new positions, with the predicted velocity
+        // v(n+1/2) + dt/2 a(n)
+        scopedTimer timer(times_.forces);
+        cloud_.densityRateOld = cloud_.densityRate;
+        lastDeltaT_ = dt;
+        const label n = cloud_.size();
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
+        {
+            cloud_.velocity[i] =
+                halfStepVelocity_[i] + (0.5*dt)*cloud_.acceleration[i];
+        }
+        computeAccelerations(cloud_.velocity);
+    }
+    {
+        scopedTimer timer(times_.integration);
+        kick(dt);
+        dissipated_ += 0.5*dt*(rateOld + dissipationRate_);
+        collectStatistics();
+    }
+    ++stepIndex_;
+    times_.steps += 1;
+    times_.iterations += stats_.density.totalIterations;
+    times_.particleSteps += cloud_.size();
+    return true;
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::sphModel::reorderParticles()
+{
+    const label n = cloud_.size();
+    // Now and then, store the particles along a Morton (Z-order) curve, so
+    // that neighbours are near in memory.  Results do not depend on it: the
+    // tree and the order of every sum over neighbours follow from positions
+    // and ids alone.
+    if (reorderInterval_ > 0 && stepIndex_ % reorderInterval_ == 0 && n > 1)
+    {
+        labelList order;
+        mortonOrder(cloud_.position, cloud_.id, dim_, order);
+        cloud_.reorder(order);
+    }
+}
+
+
+void Foam::sphModel::kickAndDrift(const scalar dt)
+{
+    const label n = cloud_.size();
+    halfStepVelocity_.setSize(n);
+    vector* __restrict__ vh = halfStepVelocity_.data();
+    vector* __restrict__ x = cloud_.position.data();
+    const vector* __restrict__ v = cloud_.velocity.cdata();
+    const vector* __restrict__ a = cloud_.acceleration.cdata();
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        vh[i] = v[i] + (0.5*dt)*a[i];       // (59, 61)
+        x[i] += dt*vh[i];                   // (60)
+    }
+}
+
+
+bool Foam::sphModel::applyBoundaries()
+{
+    const label n = cloud_.size();
+    vectorField& vHalf = halfStepVelocity_;
+
+    // A particle behind a mirror wall has swapped places with its image:
+    // put it back (x -> G(x), v -> dG/dx v), which leaves the mirrored
+    // system as it was; the old acceleration goes with it (the predicted
+    // velocity uses it)
+    stats_.nMirrorSwaps =
+        walls_.reflectBehindMirrors(cloud_.position, vHalf, cloud_.acceleration);
+
+    // Particles behind a gamma wall, when crossings are only reported: put
+    // them back (reflected in the wall), counted, so the run can go on
+    stats_.nReflected = 0;
+    if (reflectCrossings_ && walls_.size())
+    {
+        wallContacts behindOnly;
+        walls_.build(cloud_.position, scalarField(n, Zero), behindOnly);
+        for (label i = 0; i < n; ++i)
+        {
+            for (label c = behindOnly.offsets[i]; c < behindOnly.offsets[i + 1]; ++c)
+            {
+                const scalar y = behindOnly.distance[c];
+                if (y < 0)
+                {
+                    const vector& nw = behindOnly.normal[c];
+                    cloud_.position[i] -= 2*y*nw;
+                    vHalf[i] -= 2*min(vHalf[i] & nw, scalar(0))*nw;
+                    ++stats_.nReflected;
+                }
+            }
+        }
+    }
+    if (periodic_.any())
+    {
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
+        {
+            periodic_.wrapPoint(cloud_.position[i]);
+        }
+    }
+
+    // A particle out of the domain (or not finite): stop here
+    stats_.outside = -1;
+    if (domain_.valid())
+    {
+        label first = n;
+        #pragma omp parallel for schedule(static) reduction(min:first)
+        for (label i = 0; i < n; ++i)
+        {
+            const point& p = cloud_.position[i];
+            if (!isFiniteValue(p) || !domain_.contains(p))
+            {
+                first = min(first, i);
+            }
+        }
+        if (first < n)
+        {
+            stats_.outside = first;
+            return false;
+        }
+    }
+    return true;
+}
+
+
+void Foam::sphModel::predictDensity(const scalar dt)
+{
+    if (!densityControls_.variableH)
+    {
+        return;
+    }
+    scalarField& rho = cloud_.density;
+    scalarField& h = cloud_.smoothingLength;
+    const scalarField& C = cloud_.hConstant;
+    const scalarField& rate = cloud_.densityRate;
+    const scalarField& rateOld = cloud_.densityRateOld;
+    const scalar ab2 = lastDeltaT_ > 0 ? 0.5*dt/lastDeltaT_ : 0;
+    const label n = cloud_.size();
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        // the rate at the half step: rhoDot + dt/2 d(rhoDot)/dt
+        const scalar rateMid = rate[i] + ab2*(rate[i] - rateOld[i]);
+        // (57), at most a factor e per step (the solution corrects the rest)
+        rho[i] *= std::exp(min(max(dt*rateMid/rho[i], scalar(-1)), scalar(1)));
+        h[i] = particleRelations::hFromDensity(C[i], rho[i], dim_);
+    }
+}
+
+
+void Foam::sphModel::buildLists()
+{
+    const label n = cloud_.size();
+
+    searchRadius_.setSize(n);
+    const scalar factor =
+        kernel_->supportRadius()
+       *(densityControls_.variableH ? 1 + neighbourMargin_ : 1);
+    scalar maxRadius = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        searchRadius_[i] = factor*cloud_.smoothingLength[i];
+        maxRadius = max(maxRadius, searchRadius_[i]);
+    }
+
+    for (direction k = 0; k < 3; ++k)
+    {
+        if (periodic_.length[k] > 0 && periodic_.length[k] <= maxRadius)
+        {
+            const dictionary& pd = dict_.subDict("periodic");
+            FatalIOErrorInFunction(pd)
+                << "Entry '" << word(k == 0 ? "x" : k == 1 ? "y" : "z")
+                << "' of periodic in " << dict_.name() << ": the periodic"
+                << " length " << periodic_.length[k] << " is not more than"
+                << " the largest kernel radius " << maxRadius
+                << " (2h(1 + neighbourMargin)); make the periodic box longer"
+                << nl << exit(FatalIOError);
+        }
+    }
+
+    walls_.build(cloud_.position, searchRadius_, contacts_);
+
+    // Mirror ghosts: the search runs over the particles and their ghosts
+    DynamicList<label> ghostIds;
+    walls_.buildGhosts
+    (
+        cloud_.position, searchRadius_, cloud_.id, ghosts_, ghostIds
+    );
+    if (ghosts_.empty())
+    {
+        search_.build(cloud_.position, searchRadius_, cloud_.id);
+    }
+    else
+    {
+        const label ng = ghosts_.size();
+        vectorField points(n + ng);
+        scalarField radius(n + ng);
+        labelList ids(n + ng);
+        for (label i = 0; i < n; ++i)
+        {
+            points[i] = cloud_.position[i];
+            radius[i] = searchRadius_[i];
+            ids[i] = cloud_.id[i];
+        }
+        for (label g = 0; g < ng; ++g)
+        {
+            points[n + g] = ghosts_.position[g];
+            radius[n + g] = searchRadius_[ghosts_.parent[g]];
+            ids[n + g] = ghostIds[g];
+        }
+        search_.build(points, radius, ids);
+    }
+}
+
+
+void Foam::sphModel::solveDensity()
+{
+    stats_.nRebuilds = 0;
+    for (label attempt = 0; ; ++attempt)
+    {
+        stats_.density = interactions_->solveDensity
+        (
+            cloud_, search_, ghosts_, contacts_, *wallCorrection_,
+            densityControls_, searchRadius_
+        );
+        if (stats_.density.nOutOfReach == 0 || attempt >= 3)
+        {
+            break;
+        }
+        // h grew past the lists: rebuild with the new h and continue
+        buildLists();
+        ++stats_.nRebuilds;
+    }
+
+    eos_->correct
+    (
+        cloud_.density, cloud_.pressure, cloud_.soundSpeed,
+        cloud_.internalEnergy
+    );
+}
+
+
+void Foam::sphModel::computeAccelerations(const vectorField& U)
+{
+    // A pair viscosity goes in the loop of the internal forces
+    const pairViscosity pairVisc = dissipation_->pairViscosityCoeffs();
+    const scalar pairPower = interactions_->internalForces
+    (
+        cloud_, search_, ghosts_, contacts_, *wallCorrection_,
+        cloud_.acceleration, cloud_.densityRate, pairVisc
+    );
+
+    dissipationRate_ =
+        pairVisc.active()
+      ? pairPower
+      : dissipation_->addAcceleration
+        (
+            *interactions_, cloud_, search_, ghosts_, U, cloud_.acceleration
+        );
+
+    barrier_.addAcceleration(cloud_, contacts_, cloud_.acceleration);
+
+    if (mag(bodyForce_) > 0)
+    {
+        vectorField& a = cloud_.acceleration;
+        forAll(a, i)
+        {
+            a[i] += bodyForce_;
+        }
+    }
+}
+
+
+void Foam::sphModel::kick(const scalar dt)
+{
+    const label n = cloud_.size();
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        cloud_.velocity[i] =
+            halfStepVelocity_[i] + (0.5*dt)*cloud_.acceleration[i];
+    }
+}
+
+
+void Foam::sphModel::collectStatistics()
+{
+    const label n = cloud_.size();
+    label minN = n ? labelMax : 0, maxN = 0;
+    label sumNbrs = 0, sumIter = 0;
+    #pragma omp parallel for schedule(static) reduction(min:minN) reduction(max:maxN) reduction(+:sumNbrs, sumIter)
+    for (label i = 0; i < n; ++i)
+    {
+        const label nn = cloud_.nNeighbours[i];
+        minN = min(minN, nn);
+        maxN = max(maxN, nn);
+        sumNbrs += nn;
+        sumIter += cloud_.densityIterations[i];
+    }
+    stats_.minNeighbours = minN;
+    stats_.maxNeighbours = maxN;
+    stats_.meanNeighbours = n ? scalar(sumNbrs)/n : 0;
+    stats_.meanIterations = n ? scalar(sumIter)/n : 0;
+    stats_.behindWall = walls_.behind(contacts_, cloud_.position);
+}
+
+
+// ************************************************************************* //

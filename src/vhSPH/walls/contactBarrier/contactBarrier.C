@@ -1,0 +1,127 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+\*---------------------------------------------------------------------------*/
+
+#include "contactBarrier.H"
+#include "particleRelations.H"
+#include "sphDictionaryChecks.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::contactBarrier::contactBarrier
+(
+    const dictionary& dict,
+    const bool variableH,
+    const scalar rhoRef,
+    const scalar cRef,
+    const label dim
+)
+:
+    fraction_(sphDict::getInRangeOrDefault(dict, "wallBarrier", 0.25, 0, 1)),
+    K_(sqr(cRef)),
+    variableH_(variableH),
+    rhoRef_(rhoRef),
+    dim_(dim)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+inline Foam::scalar Foam::contactBarrier::reach
+(
+    const sphCloud& cloud,
+    const label i
+) const
+{
+    const scalar h =
+        variableH_
+      ? particleRelations::hFromDensity(cloud.hConstant[i], rhoRef_, dim_)
+      : cloud.smoothingLength[i];
+    return fraction_*h;
+}
+
+
+Foam::scalar Foam::contactBarrier::addAcceleration
+(
+    const sphCloud& cloud,
+    const wallContacts& contacts,
+    vectorField& accel
+) const
+{
+    if (!active() || contacts.empty())
+    {
+        return 0;
+    }
+    scalar energy = 0;
+    const label n = cloud.size();
+    for (label i = 0; i < n; ++i)
+    {
+        const label first = contacts.offsets[i];
+        const label last = contacts.offsets[i + 1];
+        if (first == last)
+        {
+            continue;
+        }
+        const scalar r0 = reach(cloud, i);
+        for (label c = first; c < last; ++c)
+        {
+            const scalar y = distance(contacts.distance[c], r0);
+            if (y < r0)
+            {
+                // phi = K s^2, s = r0/y - 1; -dphi/dy = 2 K s r0/y^2
+                const scalar s = r0/y - 1;
+                energy += cloud.mass[i]*K_*s*s;
+                accel[i] += (2*K_*s*r0/(y*y))*contacts.normal[c];
+            }
+        }
+    }
+    return energy;
+}
+
+
+Foam::scalar Foam::contactBarrier::energy
+(
+    const sphCloud& cloud,
+    const wallContacts& contacts
+) const
+{
+    vectorField scratch(cloud.size(), Zero);
+    return addAcceleration(cloud, contacts, scratch);
+}
+
+
+Foam::scalar Foam::contactBarrier::timeScale
+(
+    const sphCloud& cloud,
+    const wallContacts& contacts
+) const
+{
+    scalar dt = GREAT;
+    if (!active() || contacts.empty())
+    {
+        return dt;
+    }
+    const label n = cloud.size();
+    for (label i = 0; i < n; ++i)
+    {
+        for (label c = contacts.offsets[i]; c < contacts.offsets[i + 1]; ++c)
+        {
+            const scalar r0 = reach(cloud, i);
+            const scalar y = distance(contacts.distance[c], r0);
+            if (y < r0)
+            {
+                // omega^2 = phi''(y) = K (2 r0^2/y^4 + 4 s r0/y^3)
+                const scalar s = r0/y - 1;
+                const scalar omega2 =
+                    K_*(2*r0*r0/(y*y*y*y) + 4*s*r0/(y*y*y));
+                dt = min(dt, 1/std::sqrt(omega2));
+            }
+        }
+    }
+    return dt;
+}
+
+
+// ************************************************************************* //
