@@ -12,7 +12,8 @@ Group
 Description
     Fills regions with SPH particles on a lattice, in the spirit of
     setFields, and writes the initial cloud <startTime>/lagrangian/<cloud>/
-    (positions, U, mass, rho, and depth for shallow water).
+    (the initial fields of the registry: positions, U, mass, rho, origId,
+    origProcId, and depth for shallow water).
 
     system/sphSetParticlesDict:
     \verbatim
@@ -27,7 +28,7 @@ Description
         {
             dam
             {
-                type    box;        // box | circle | annulus | polygon
+                type    box;        // box | circle | annulus | polygon (sphRegion)
                 min     (0 0 0);
                 max     (2 1 0);
                 depth   1;          // shallow water (or rho)
@@ -38,171 +39,172 @@ Description
             tank   { type polygon; points ((0 0 0) (1 0 0) (0 1 0)); rho 1000; }
         }
     \endverbatim
-    kernel, nDimensions, hRatio and the equation of state come from
-    constant/sphProperties.
+    The model (kernel, nDimensions, hRatio, the equation of state) and the
+    walls come from constant/sphProperties and constant/sphWalls, read as
+    the solver reads them (sphCaseInput).
 
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
 #include "IFstream.H"
-#include "OSspecific.H"
-#include "sphDictionaryChecks.H"
+#include "columnFvMesh.H"
 #include "Time.H"
 #include "fvMesh.H"
-#include "columnFvMesh.H"
 #include "IOdictionary.H"
 #include "sphDictionaryChecks.H"
-#include "sphKernel.H"
+#include "sphCaseInput.H"
+#include "sphCellLocator.H"
+#include "sphRegion.H"
 #include "particleLattice.H"
 #include "sphCloudIO.H"
-#include "equationOfState.H"
-#include "uniformDimensionedFields.H"
-#include "OSspecific.H"
-#include "sphWalls.H"
-#include "polygonWall.H"
 
 using namespace Foam;
 
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
 namespace
 {
 
-//- A region of the dictionary
-struct region
+//- The lattice entries of sphSetParticlesDict
+struct latticeSettings
 {
     word name;
-    word type;
-    boundBox bounds;
-    point centre = Zero;
-    scalar radius = 0;
-    scalar innerRadius = 0;
-    pointField polygon;
-    scalar rho = 0;
-    vector U = Zero;
-    label count = 0;
-
-    bool contains(const point& p, const label dim) const
-    {
-        if (type == "box")
-        {
-            for (label k = 0; k < dim; ++k)
-            {
-                if (p[k] < bounds.min()[k] || p[k] >= bounds.max()[k]) return false;
-            }
-            return true;
-        }
-        const scalar r = std::hypot(p.x() - centre.x(), p.y() - centre.y());
-        if (type == "circle")
-        {
-            return r < radius;
-        }
-        if (type == "annulus")
-        {
-            return r >= innerRadius && r < radius;
-        }
-        return walls::polygon::inside(polygon, p);
-    }
+    particleLattice::type type = particleLattice::type::square;
+    scalar dx = 0;
+    point origin = Zero;
+    bool latticeSum = true;
+    scalar clearance = 0.5;
 };
 
 
-region readRegion
+latticeSettings readLattice(const dictionary& setDict, const label dim)
+{
+    latticeSettings s;
+    s.name = sphDict::getChoiceOrDefault
+    (
+        setDict, "lattice", "square", {"square", "hexagonal", "polar"}
+    );
+    s.type =
+        s.name == "square" ? particleLattice::type::square
+      : s.name == "hexagonal" ? particleLattice::type::hexagonal
+      : particleLattice::type::polar;
+    s.dx = sphDict::getPositive(setDict, "dx");
+    s.origin = setDict.getOrDefault<point>("origin", Zero);
+    s.latticeSum =
+        sphDict::getChoiceOrDefault
+        (
+            setDict, "massFrom", "latticeSum", {"latticeSum", "spacing"}
+        ) == "latticeSum";
+    s.clearance =
+        sphDict::getInRangeOrDefault(setDict, "wallClearance", 0.5, 0, 10);
+
+    if (s.type != particleLattice::type::square && dim != 2)
+    {
+        sphDict::badValue
+        (
+            setDict, "lattice",
+            "square in a " + Foam::name(dim) + "-D case (hexagonal and polar"
+            " are 2-D)",
+            s.name
+        );
+    }
+    return s;
+}
+
+
+PtrList<sphRegion> readRegions
 (
-    const word& name,
-    const dictionary& dict,
+    const dictionary& regionsDict,
     const label dim,
     const scalar rhoW
 )
 {
-    region r;
-    r.name = name;
-    r.type = sphDict::getChoice(dict, "type", {"box", "circle", "annulus", "polygon"});
-
-    wordList keys({"type", "U", "rho"});
-    if (rhoW > 0) keys.append("depth");
-
-    if (r.type == "box")
+    PtrList<sphRegion> regions;
+    for (const entry& e : regionsDict)
     {
-        keys.append(wordList({"min", "max"}));
-        r.bounds = boundBox(dict.get<point>("min"), dict.get<point>("max"));
-        for (label k = 0; k < dim; ++k)
+        if (!e.isDict())
         {
-            if (!(r.bounds.max()[k] > r.bounds.min()[k]))
+            FatalIOErrorInFunction(regionsDict)
+                << "Entry '" << e.keyword() << "' of " << regionsDict.name()
+                << " is not a region dictionary" << nl << exit(FatalIOError);
+        }
+        regions.append(sphRegion::New(e.keyword(), e.dict(), dim, rhoW));
+    }
+    if (regions.empty())
+    {
+        FatalIOErrorInFunction(regionsDict)
+            << "No regions in " << regionsDict.name() << nl << exit(FatalIOError);
+    }
+    return regions;
+}
+
+
+//- The lattice sites over the regions; in the directions without motion at
+//- the mesh's mid-plane
+pointField latticeSites
+(
+    const particleLattice& lattice,
+    const PtrList<sphRegion>& regions,
+    const boundBox& meshBounds,
+    const label dim
+)
+{
+    boundBox all(regions[0].bounds());
+    for (const sphRegion& r : regions) all.add(r.bounds());
+    if (dim < 3)
+    {
+        point lo(all.min()), hi(all.max());
+        for (label k = dim; k < 3; ++k)
+        {
+            lo[k] = meshBounds.min()[k];
+            hi[k] = meshBounds.max()[k];
+        }
+        all = boundBox(lo, hi);
+    }
+    return lattice.sites(all);
+}
+
+
+//- Whether each site lies nearer than clearance to a wall, or behind it
+boolList nearWalls
+(
+    const sphWalls& walls,
+    const pointField& sites,
+    const scalar clearance
+)
+{
+    boolList near(sites.size(), false);
+    if (walls.empty())
+    {
+        return near;
+    }
+    const scalarField reach(sites.size(), clearance);
+    wallContacts contacts;
+    walls.build(sites, reach, contacts);
+    forAll(sites, s)
+    {
+        near[s] = contacts.offsets[s + 1] > contacts.offsets[s];
+    }
+    for (label w = 0; w < walls.size(); ++w)
+    {
+        if (walls[w].isMirror())
+        {
+            forAll(sites, s)
             {
-                OStringStream os;
-                os << r.bounds.max() << " with min " << r.bounds.min();
-                sphDict::badValue
-                (
-                    dict, "max",
-                    "greater than min in every direction of motion", os.str()
-                );
+                if (sphWalls::mirrorDistance(walls[w], sites[s]) < clearance)
+                {
+                    near[s] = true;
+                }
             }
         }
     }
-    else if (r.type == "circle" || r.type == "annulus")
-    {
-        if (dim != 2)
-        {
-            FatalIOErrorInFunction(dict)
-                << "Region " << name << ": " << r.type << " is a 2-D region" << nl
-                << exit(FatalIOError);
-        }
-        r.centre = dict.get<point>("centre");
-        if (r.type == "circle")
-        {
-            keys.append(wordList({"centre", "radius"}));
-            r.radius = sphDict::getPositive(dict, "radius");
-        }
-        else
-        {
-            keys.append(wordList({"centre", "innerRadius", "outerRadius"}));
-            r.innerRadius = sphDict::getNonNegative(dict, "innerRadius");
-            r.radius = sphDict::getPositive(dict, "outerRadius");
-            if (!(r.radius > r.innerRadius))
-            {
-                sphDict::badValue(dict, "outerRadius", "greater than innerRadius", Foam::name(r.radius));
-            }
-        }
-        r.bounds = boundBox
-        (
-            r.centre - vector(r.radius, r.radius, 0),
-            r.centre + vector(r.radius, r.radius, 0)
-        );
-    }
-    else
-    {
-        if (dim != 2)
-        {
-            FatalIOErrorInFunction(dict)
-                << "Region " << name << ": polygon is a 2-D region" << nl
-                << exit(FatalIOError);
-        }
-        keys.append("points");
-        r.polygon = dict.get<pointField>("points");
-        if (r.polygon.size() < 3)
-        {
-            sphDict::badValue(dict, "points", "at least 3 points", Foam::name(r.polygon.size()));
-        }
-        r.bounds = boundBox(r.polygon);
-    }
-    sphDict::checkKeywords(dict, keys);
-
-    const bool hasRho = dict.found("rho", keyType::LITERAL);
-    const bool hasDepth = rhoW > 0 && dict.found("depth", keyType::LITERAL);
-    if (hasRho == hasDepth)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Region " << name << " in " << dict.name() << " needs "
-            << (rhoW > 0 ? "one of 'depth' or 'rho'" : "'rho'")
-            << (hasRho ? " (not both)" : "") << nl << exit(FatalIOError);
-    }
-    r.rho = hasRho ? sphDict::getPositive(dict, "rho") : rhoW*sphDict::getPositive(dict, "depth");
-    r.U = dict.getOrDefault<vector>("U", Zero);
-    return r;
+    return near;
 }
 
 } // End anonymous namespace
 
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 int main(int argc, char *argv[])
 {
@@ -218,155 +220,45 @@ int main(int argc, char *argv[])
     #include "createTime.H"
     #include "createMesh.H"
 
-    IOdictionary properties
-    (
-        IOobject("sphProperties", runTime.constant(), mesh, IOobject::MUST_READ, IOobject::NO_WRITE)
-    );
+    const sphCaseInput input(mesh);
+    const autoPtr<sphModel> modelPtr(input.newModel());
+    const sphModel& model = *modelPtr;
+    const label dim = model.dim();
+    const scalar rhoW =
+        model.eos().isShallowWater() ? model.eos().referenceDensity() : 0;
+
     IOdictionary setDict
     (
-        IOobject("sphSetParticlesDict", runTime.system(), mesh, IOobject::MUST_READ, IOobject::NO_WRITE)
+        IOobject
+        (
+            "sphSetParticlesDict", runTime.system(), mesh,
+            IOobject::MUST_READ, IOobject::NO_WRITE
+        )
     );
     sphDict::checkKeywords
     (
         setDict, {"lattice", "dx", "origin", "massFrom", "wallClearance", "regions"}
     );
+    const latticeSettings ls(readLattice(setDict, dim));
+    const particleLattice lattice(dim, ls.type, ls.dx, ls.origin);
 
-    const label dim = sphDict::getLabelInRange(properties, "nDimensions", 1, 3);
-    if (dim != mesh.nSolutionD())
-    {
-        FatalIOErrorInFunction(properties)
-            << "nDimensions " << dim << " in " << properties.name()
-            << " does not match the mesh, which solves in "
-            << mesh.nSolutionD() << " direction(s)" << nl << exit(FatalIOError);
-    }
-    const word cloudName(properties.getOrDefault<word>("cloudName", "sphCloud"));
-    const scalar hRatio = sphDict::getPositiveOrDefault(properties, "hRatio", 1.3);
-    autoPtr<sphKernel> kernel(sphKernel::New(properties, dim));
-
-    vector g(Zero);
-    {
-        IOobject gIO("g", runTime.constant(), mesh, IOobject::MUST_READ, IOobject::NO_WRITE);
-        if (isFile(gIO.objectPath()))
-        {
-            g = uniformDimensionedVectorField(gIO).value();
-        }
-    }
-    autoPtr<equationOfState> eos(equationOfState::New(properties, g));
-    const scalar rhoW = eos->isShallowWater() ? eos->referenceDensity() : 0;
-
-    const word latticeName
-    (
-        sphDict::getChoiceOrDefault
-        (
-            setDict, "lattice", "square", {"square", "hexagonal", "polar"}
-        )
-    );
-    const particleLattice::type latticeType =
-        latticeName == "square" ? particleLattice::type::square
-      : latticeName == "hexagonal" ? particleLattice::type::hexagonal
-      : particleLattice::type::polar;
-    const scalar dx = sphDict::getPositive(setDict, "dx");
-    const point origin = setDict.getOrDefault<point>("origin", Zero);
-    const bool calibrate =
-        sphDict::getChoiceOrDefault(setDict, "massFrom", "latticeSum", {"latticeSum", "spacing"})
-     == "latticeSum";
-
-    const scalar clearance =
-        sphDict::getInRangeOrDefault(setDict, "wallClearance", 0.5, 0, 10);
-
-    if (latticeType != particleLattice::type::square && dim != 2)
-    {
-        sphDict::badValue
-        (
-            setDict, "lattice",
-            "square in a " + Foam::name(dim) + "-D case (hexagonal and polar"
-            " are 2-D)",
-            latticeName
-        );
-    }
-
-    const particleLattice lattice(dim, latticeType, dx, origin);
-
-    // The walls, to keep sites off them
-    IOdictionary wallsDict
-    (
-        IOobject("sphWalls", runTime.constant(), mesh, IOobject::READ_IF_PRESENT, IOobject::NO_WRITE)
-    );
-    const sphWalls walls(wallsDict, dim, &mesh);
-
-    // Regions
     const dictionary& regionsDict = sphDict::subDict(setDict, "regions");
-    List<region> regions;
-    for (const entry& e : regionsDict)
-    {
-        if (!e.isDict())
-        {
-            FatalIOErrorInFunction(regionsDict)
-                << "Entry '" << e.keyword() << "' of " << regionsDict.name()
-                << " is not a region dictionary" << nl << exit(FatalIOError);
-        }
-        regions.append(readRegion(e.keyword(), e.dict(), dim, rhoW));
-    }
-    if (regions.empty())
-    {
-        FatalIOErrorInFunction(regionsDict)
-            << "No regions in " << regionsDict.name() << nl << exit(FatalIOError);
-    }
+    const PtrList<sphRegion> regions(readRegions(regionsDict, dim, rhoW));
 
-    // Sites of the union of the regions; each to the last region holding it
-    boundBox all(regions[0].bounds);
-    for (const region& r : regions) all.add(r.bounds);
-    if (dim < 3)
-    {
-        // Directions without motion: the particles at the mesh's mid-plane
-        const boundBox& mb = mesh.bounds();
-        point lo(all.min()), hi(all.max());
-        for (label k = dim; k < 3; ++k)
-        {
-            lo[k] = mb.min()[k];
-            hi[k] = mb.max()[k];
-        }
-        all = boundBox(lo, hi);
-    }
-    const pointField sites(lattice.sites(all));
-
-    // Sites too near a wall or behind it
-    boolList nearWall(sites.size(), false);
-    label nRemoved = 0;
-    if (walls.size())
-    {
-        const scalarField reach(sites.size(), clearance*dx);
-        wallContacts contacts;
-        walls.build(sites, reach, contacts);
-        forAll(sites, s)
-        {
-            if (contacts.offsets[s + 1] > contacts.offsets[s])
-            {
-                nearWall[s] = true;
-            }
-        }
-        for (label w = 0; w < walls.size(); ++w)
-        {
-            if (walls[w].isMirror())
-            {
-                const Pair<vector> plane(walls[w].mirrorPlane());
-                forAll(sites, s)
-                {
-                    const scalar y = (sites[s] - plane.first()) & plane.second();
-                    if (y < clearance*dx) nearWall[s] = true;
-                }
-            }
-        }
-    }
-
+    // The sites of the regions, each to the last region holding it, none
+    // near a wall or behind it
+    const pointField sites(latticeSites(lattice, regions, mesh.bounds(), dim));
+    const boolList nearWall(nearWalls(model.walls(), sites, ls.clearance*ls.dx));
     DynamicList<point> x;
     DynamicList<label> owner;
+    labelList count(regions.size(), Zero);
+    label nRemoved = 0;
     forAll(sites, s)
     {
         label which = -1;
         forAll(regions, ri)
         {
-            if (regions[ri].contains(sites[s], dim)) which = ri;
+            if (regions[ri].contains(sites[s])) which = ri;
         }
         if (which >= 0 && nearWall[s])
         {
@@ -376,79 +268,81 @@ int main(int argc, char *argv[])
         {
             x.append(sites[s]);
             owner.append(which);
-            ++regions[which].count;
+            ++count[which];
         }
     }
     const label n = x.size();
     if (n == 0)
     {
         FatalIOErrorInFunction(setDict)
-            << "The regions hold no lattice site of spacing " << dx << nl
+            << "The regions hold no lattice site of spacing " << ls.dx << nl
             << exit(FatalIOError);
     }
 
-    // Masses
-    // The lattice sum (of the square lattice of the same spacing for polar)
+    // Masses: from the kernel sum of the lattice (of the square lattice of
+    // the same spacing for polar), so that the interior density is exact,
+    // or from the site volume
     const particleLattice sumLattice
     (
         dim,
-        latticeType == particleLattice::type::polar
-      ? particleLattice::type::square : latticeType,
-        dx, origin
+        ls.type == particleLattice::type::polar
+      ? particleLattice::type::square : ls.type,
+        ls.dx, ls.origin
     );
-    const scalar h = sumLattice.smoothingLength(*kernel, hRatio);
-    const scalar sum = sumLattice.kernelSum(*kernel, h);
+    const scalar h = sumLattice.smoothingLength(model.kernel(), model.hRatio());
+    const scalar sum = sumLattice.kernelSum(model.kernel(), h);
     sphCloud cloud;
     cloud.setSize(n);
     cloud.position = pointField(std::move(x));
     forAll(cloud.position, i)
     {
-        const region& r = regions[owner[i]];
+        const sphRegion& r = regions[owner[i]];
         // polar: the ring cell's area, scaled as the square lattice's sum
         cloud.mass[i] =
-            latticeType == particleLattice::type::polar
-          ? r.rho*lattice.siteVolume(cloud.position[i])
-           *(calibrate ? 1/(sum*sqr(dx)) : 1)
-          : calibrate ? r.rho/sum : r.rho*lattice.siteVolume();
-        cloud.density[i] = r.rho;
-        cloud.velocity[i] = r.U;
+            ls.type == particleLattice::type::polar
+          ? r.rho()*lattice.siteVolume(cloud.position[i])
+           *(ls.latticeSum ? 1/(sum*sqr(ls.dx)) : 1)
+          : ls.latticeSum ? r.rho()/sum : r.rho()*lattice.siteVolume();
+        cloud.density[i] = r.rho();
+        cloud.velocity[i] = r.U();
         cloud.id[i] = i;
     }
 
     // Inside the mesh
-    labelList cells(n, -1);
+    const labelList cells(sphCellLocator(mesh).findCells(cloud.position));
     forAll(cells, i)
     {
-        cells[i] = mesh.findCell(cloud.position[i]);
         if (cells[i] < 0)
         {
-            FatalIOErrorInFunction(regionsDict.subDict(regions[owner[i]].name))
-                << "Region " << regions[owner[i]].name << " of "
-                << regionsDict.name() << " puts particle " << i
-                << " at " << cloud.position[i] << ", outside the background"
-                << " mesh (bounds " << mesh.bounds() << "): make the region"
-                << " smaller or the mesh (blockMeshDict) larger" << nl
-                << exit(FatalIOError);
+            const word& name = regions[owner[i]].name();
+            FatalIOErrorInFunction(regionsDict.subDict(name))
+                << "Region " << name << " of " << regionsDict.name()
+                << " puts particle " << i << " at " << cloud.position[i]
+                << ", outside the background mesh (bounds " << mesh.bounds()
+                << "): make the region smaller or the mesh (blockMeshDict)"
+                << " larger" << nl << exit(FatalIOError);
         }
     }
 
-    Info<< "Lattice " << latticeName
-        << ", dx " << dx << ", hRatio " << hRatio << ": h0 " << h
-        << " (" << h/dx << " dx), kernel sum x site volume "
+    Info<< "Lattice " << ls.name
+        << ", dx " << ls.dx << ", hRatio " << model.hRatio() << ": h0 " << h
+        << " (" << h/ls.dx << " dx), kernel sum x site volume "
         << sum*sumLattice.siteVolume() << nl;
     if (nRemoved)
     {
-        Info<< "    " << nRemoved << " site(s) within " << clearance
+        Info<< "    " << nRemoved << " site(s) within " << ls.clearance
             << " dx of a wall (or behind it) left empty" << nl;
     }
-    for (const region& r : regions)
+    forAll(regions, ri)
     {
-        Info<< "    " << r.name << ": " << r.count << " particles, rho " << r.rho
-            << ", mass " << (calibrate ? r.rho/sum : r.rho*lattice.siteVolume())
+        const sphRegion& r = regions[ri];
+        Info<< "    " << r.name() << ": " << count[ri] << " particles, rho "
+            << r.rho() << ", mass "
+            << (ls.latticeSum ? r.rho()/sum : r.rho()*lattice.siteVolume())
             << nl;
     }
 
-    sphCloudIO io(mesh, cloudName);
+    sphCloudIO io(mesh, input.cloudName());
     io.beginWrite(runTime.timeName(), IOstream::ASCII);
     io.writeCloud(cloud, cells, sphCloud::initial, rhoW);
     io.endWrite();

@@ -24,6 +24,7 @@ SourceFiles
 #include "dictionary.H"
 #include "wordList.H"
 #include "vector.H"
+#include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -116,6 +117,22 @@ word getChoiceOrDefault
     const word& deflt,
     const wordList& allowed
 );
+
+//- One of the names of an Enum, or the default
+template<class EnumType>
+EnumType getEnumOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const Enum<EnumType>& names,
+    const EnumType deflt
+)
+{
+    return names.get
+    (
+        getChoiceOrDefault(dict, key, names.get(deflt), wordList(names.names()))
+    );
+}
 
 //- A vector of non-zero length, normalised
 vector getDirection(const dictionary& dict, const word& key);

@@ -7,29 +7,18 @@ Class
     Foam::sphCase
 
 Description
-    An sphModel in an OpenFOAM case: reads constant/sphProperties,
-    constant/g, constant/sphWalls and the cloud of the start time; checks
-    the input; sets the time step (CFL, eq. 62, with maxCo and maxDeltaT of
-    system/controlDict, hitting write times); evolves; logs each step and
-    the totals at each write; writes whole time directories (sphCloudIO);
-    restarts exactly from any written time.
+    An sphModel in an OpenFOAM case: the short orchestration of
+      - sphCaseInput     constant/sphProperties, sphWalls, g: the model
+      - sphCloudIO       the cloud of the start time, read and checked
+      - sphTimeControls  the step (CFL, eq. 62; maxCo, maxDeltaT; write
+                         times hit), re-read from controlDict every step
+      - sphRunChecks     the checks after each step and what they do
+      - sphCaseWriter    whole time directories, atomically
+      - sphCellLocator   the cell of each particle
+    and the log: the model's line each step, the totals at each write.
+    A run restarts exactly from any written time.
 
-    controlDict entries used: endTime, deltaT (first/fixed step),
-    writeControl, writeInterval, adjustTimeStep, maxCo, maxDeltaT,
-    writeFormat, writePrecision, startFrom/startTime, stopAt.
-
-    The run-time checks (sub-dictionary checks of sphProperties):
-    \verbatim
-        checks
-        {
-            nonFinite           fatal;  // NaN/Inf in a particle field
-            densityNotConverged warn;   // Newton-Raphson left a residual
-            wallCrossing        fatal;  // a particle behind a wall
-            outsideMesh         fatal;  // a particle left the mesh
-            minDeltaTRatio      1e-4;   // fatal below this times the 1st step
-        }
-    \endverbatim
-    A fatal check writes the state of the step before the fault as a normal
+    A fatal fault writes the state of the step before the fault as a normal
     time directory (for inspection and restart) and stops with an error
     naming the particle, its id and position; warn reports and goes on.
 
@@ -41,15 +30,14 @@ SourceFiles
 #ifndef vhSPH_sphCase_H
 #define vhSPH_sphCase_H
 
-#include "sphModel.H"
+#include "sphCaseInput.H"
 #include "sphCloudIO.H"
 #include "sphMeshFields.H"
-#include "fvMesh.H"
-#include "IOdictionary.H"
-#include "clockTime.H"
+#include "sphCaseWriter.H"
+#include "sphCellLocator.H"
+#include "sphTimeControls.H"
+#include "sphRunChecks.H"
 #include "sphModelObject.H"
-#include "indexedOctree.H"
-#include "treeDataCell.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -62,78 +50,34 @@ namespace Foam
 
 class sphCase
 {
-public:
-
-    //- What a run-time check does on a fault
-    enum class checkAction { fatal, warn };
-
-
-private:
-
     // Private Data
 
         Time& runTime_;
         const fvMesh& mesh_;
 
-        //- constant/sphProperties
-        IOdictionary properties_;
-
-        //- constant/sphWalls (empty when absent)
-        IOdictionary wallsDict_;
-
-        //- Gravity (constant/g)
-        vector g_;
-
-        //- Cloud name
-        word cloudName_;
-
-        //- The model
+        //- The case's inputs and the model made from them
+        sphCaseInput input_;
         autoPtr<sphModel> model_;
 
         //- Its entry in the registry (for function objects)
-        autoPtr<sphModelObject> registration_;
+        sphModelObject registration_;
 
-        //- Reading and writing the cloud
+        //- Reading and writing
         sphCloudIO io_;
+        sphMeshFields meshFields_;
+        sphCaseWriter writer_;
+        sphCellLocator cells_;
 
-        //- Fields on the background mesh at write times (meshFields)
-        autoPtr<sphMeshFields> meshFields_;
+        //- The time step and the checks
+        sphTimeControls timeControls_;
+        sphRunChecks checks_;
 
-        //- Time-step controls
-        bool adjustTimeStep_;
-        scalar maxCo_;
-        scalar maxDeltaT_;
+        //- Energy at the start (for the budget in the log)
+        scalar initialEnergy_;
 
-        //- The last step taken, and the first
-        scalar lastDeltaT_;
-        scalar firstDeltaT_;
-
-        //- Checks
-        checkAction nonFinite_;
-        checkAction densityNotConverged_;
-        checkAction wallCrossing_;
-        checkAction outsideMesh_;
-        scalar minDeltaTRatio_;
-
-        //- Cells of the background mesh, for locating particles (face-plane
-        //- inside tests: exact for convex cells, cheap)
-        mutable autoPtr<indexedOctree<treeDataCell>> cellTree_;
-
-        //- Time directories written by this run (for purgeWrite)
-        DynamicList<word> written_;
-
-        //- Particles found behind a wall, summed over steps
-        label wallCrossings_;
-
-        //- Largest number behind a wall at once
-        label maxBehindWall_;
-
-        //- Totals at the start
-        sphModel::totals initialTotals_;
-
-        //- The positions and velocities of the previous step; a check that
-        //- fails writes that state (its densities and forces solved again)
-        struct stateBackup
+        //- The positions and velocities before the step; a fatal fault
+        //- writes that state (its densities and forces solved again)
+        struct lastGoodState
         {
             vectorField position, velocity;
             scalar time = 0;
@@ -141,44 +85,30 @@ private:
             scalar deltaT = 0;
             scalar dissipated = 0;
             bool valid = false;
-        } backup_;
+        } lastGood_;
 
 
     // Private Member Functions
 
-        //- Read gravity from constant/g (zero if absent)
-        vector readGravity() const;
-
-        //- Read the cloud and start the model
+        //- Read the cloud of the start time and start the model
         void start();
 
-        //- Check the initial cloud: sizes, values, walls, mesh
-        void checkInitialCloud() const;
-
-        //- State the memory the cloud needs; fail if it is not available
-        void checkMemory(const label n) const;
-
-        //- Cell of each particle (-1 outside the mesh)
-        labelList findCells() const;
-
-        //- The cell of a point that lies on a face, to round-off (or -1)
-        label findCellOnFace(const point& p) const;
-
-        //- After a step: non-finite values, walls, mesh, density
-        void checkStep();
-
-        //- Report a fault: write the state of the previous step and stop,
-        //- or warn
-        void fault(const checkAction action, const string& message);
-
-        //- Keep the state before a step
-        void saveBackup();
+        //- What an exact restart of the current state needs
+        sphRunState runState() const;
 
         //- Write the time directory of the current time
-        void writeCloud();
+        void writeTime();
+
+        //- Warn, or write the last good state and stop
+        void act(const sphRunChecks::fault& f);
+        void act(const UList<sphRunChecks::fault>& faults);
+
+        //- Write the state before the step that failed (or say that it is
+        //- the start, already written)
+        void writeLastGoodState();
 
         //- Print the totals
-        void printTotals(const sphModel::totals& t) const;
+        void printTotals() const;
 
 
 public:
@@ -196,7 +126,7 @@ public:
 
         sphModel& model() { return *model_; }
         const sphModel& model() const { return *model_; }
-        const word& cloudName() const { return cloudName_; }
+        const word& cloudName() const { return input_.cloudName(); }
 
         //- Set the next time step (before ++runTime)
         void setDeltaT();

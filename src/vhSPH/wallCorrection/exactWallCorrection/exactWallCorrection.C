@@ -12,11 +12,8 @@
 
 namespace Foam
 {
-namespace wallCorrections
-{
-    defineTypeNameAndDebug(exact, 0);
-    addToRunTimeSelectionTable(wallCorrection, exact, dictionary);
-}
+    defineTypeNameAndDebug(exactWallCorrection, 0);
+    addToRunTimeSelectionTable(wallCorrection, exactWallCorrection, dictionary);
 }
 
 // Coarse knots of the cumulative integral: eps = k*coarseStep
@@ -26,7 +23,7 @@ static constexpr Foam::label nCoarse = 8;
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::wallCorrections::exact::exact
+Foam::exactWallCorrection::exactWallCorrection
 (
     const dictionary& dict,
     const sphKernel& kernel
@@ -50,7 +47,7 @@ Foam::wallCorrections::exact::exact
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::scalar Foam::wallCorrections::exact::marginal(const scalar s) const
+Foam::scalar Foam::exactWallCorrection::marginal(const scalar s) const
 {
     const scalar a = mag(s);
     if (a >= 2)
@@ -110,7 +107,7 @@ Foam::scalar Foam::wallCorrections::exact::marginal(const scalar s) const
 }
 
 
-Foam::scalar Foam::wallCorrections::exact::integralF
+Foam::scalar Foam::exactWallCorrection::integralF
 (
     const scalar a,
     const scalar b
@@ -131,7 +128,7 @@ Foam::scalar Foam::wallCorrections::exact::integralF
 }
 
 
-void Foam::wallCorrections::exact::reference
+void Foam::exactWallCorrection::reference
 (
     const scalar eps,
     scalar& gamma,

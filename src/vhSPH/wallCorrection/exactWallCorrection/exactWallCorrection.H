@@ -4,7 +4,7 @@
   License: GNU General Public License v3 or later (see COPYING)
 
 Class
-    Foam::wallCorrections::exact
+    Foam::exactWallCorrection
 
 Description
     gamma(eps) computed from the kernel in use, in its dimension:
@@ -36,14 +36,12 @@ SourceFiles
 
 namespace Foam
 {
-namespace wallCorrections
-{
 
 /*---------------------------------------------------------------------------*\
-                            Class exact Declaration
+                            Class exactWallCorrection Declaration
 \*---------------------------------------------------------------------------*/
 
-class exact
+class exactWallCorrection
 :
     public wallCorrection
 {
@@ -73,11 +71,11 @@ public:
 
     // Constructors
 
-        exact(const dictionary& dict, const sphKernel& kernel);
+        exactWallCorrection(const dictionary& dict, const sphKernel& kernel);
 
 
     //- Destructor
-    virtual ~exact() = default;
+    virtual ~exactWallCorrection() = default;
 
 
     // Member Functions
@@ -96,7 +94,6 @@ public:
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-} // End namespace wallCorrections
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -11,17 +11,14 @@
 
 namespace Foam
 {
-namespace wallCorrections
-{
-    defineTypeNameAndDebug(paperFit, 0);
-    addToRunTimeSelectionTable(wallCorrection, paperFit, dictionary);
-}
+    defineTypeNameAndDebug(paperFitWallCorrection, 0);
+    addToRunTimeSelectionTable(wallCorrection, paperFitWallCorrection, dictionary);
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::wallCorrections::paperFit::paperFit
+Foam::paperFitWallCorrection::paperFitWallCorrection
 (
     const dictionary& dict,
     const sphKernel& kernel
@@ -43,7 +40,7 @@ Foam::wallCorrections::paperFit::paperFit
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::wallCorrections::paperFit::reference
+void Foam::paperFitWallCorrection::reference
 (
     const scalar eps,
     scalar& gamma,

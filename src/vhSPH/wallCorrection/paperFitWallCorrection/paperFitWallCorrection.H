@@ -4,7 +4,7 @@
   License: GNU General Public License v3 or later (see COPYING)
 
 Class
-    Foam::wallCorrections::paperFit
+    Foam::paperFitWallCorrection
 
 Description
     The paper's 2-D spline fit (50) (from Kulasegaram et al.):
@@ -32,14 +32,12 @@ SourceFiles
 
 namespace Foam
 {
-namespace wallCorrections
-{
 
 /*---------------------------------------------------------------------------*\
-                          Class paperFit Declaration
+                          Class paperFitWallCorrection Declaration
 \*---------------------------------------------------------------------------*/
 
-class paperFit
+class paperFitWallCorrection
 :
     public wallCorrection
 {
@@ -51,11 +49,11 @@ public:
 
     // Constructors
 
-        paperFit(const dictionary& dict, const sphKernel& kernel);
+        paperFitWallCorrection(const dictionary& dict, const sphKernel& kernel);
 
 
     //- Destructor
-    virtual ~paperFit() = default;
+    virtual ~paperFitWallCorrection() = default;
 
 
     // Member Functions
@@ -71,7 +69,6 @@ public:
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-} // End namespace wallCorrections
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -12,20 +12,17 @@
 
 namespace Foam
 {
-namespace walls
-{
-    defineTypeNameAndDebug(circle, 0);
-    addToRunTimeSelectionTable(sphWall, circle, dictionary);
+    defineTypeNameAndDebug(circleWall, 0);
+    addToRunTimeSelectionTable(sphWall, circleWall, dictionary);
 
     // The same wall under the name a 3-D user looks for
-    addNamedToRunTimeSelectionTable(sphWall, circle, dictionary, cylinder);
-}
+    addNamedToRunTimeSelectionTable(sphWall, circleWall, dictionary, cylinder);
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::walls::circle::circle
+Foam::circleWall::circleWall
 (
     const word& name,
     const dictionary& dict,
@@ -60,7 +57,7 @@ Foam::walls::circle::circle
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::walls::circle::mirror
+void Foam::circleWall::mirror
 (
     const point& x,
     point& ghost,
@@ -90,7 +87,7 @@ void Foam::walls::circle::mirror
 }
 
 
-void Foam::walls::circle::contacts
+void Foam::circleWall::contacts
 (
     const vectorField& x,
     const scalarField& reach,

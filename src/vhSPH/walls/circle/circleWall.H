@@ -4,7 +4,7 @@
   License: GNU General Public License v3 or later (see COPYING)
 
 Class
-    Foam::walls::circle
+    Foam::circleWall
 
 Description
     A circular wall in the x-y plane (in 3-D a cylinder along z), the fluid
@@ -38,14 +38,12 @@ SourceFiles
 
 namespace Foam
 {
-namespace walls
-{
 
 /*---------------------------------------------------------------------------*\
-                            Class circle Declaration
+                            Class circleWall Declaration
 \*---------------------------------------------------------------------------*/
 
-class circle
+class circleWall
 :
     public sphWall
 {
@@ -67,7 +65,7 @@ public:
 
     // Constructors
 
-        circle
+        circleWall
         (
             const word& name,
             const dictionary& dict,
@@ -77,7 +75,7 @@ public:
 
 
     //- Destructor
-    virtual ~circle() = default;
+    virtual ~circleWall() = default;
 
 
     // Member Functions
@@ -106,7 +104,6 @@ public:
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-} // End namespace walls
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

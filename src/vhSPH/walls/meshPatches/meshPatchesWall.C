@@ -16,17 +16,14 @@
 
 namespace Foam
 {
-namespace walls
-{
-    defineTypeNameAndDebug(meshPatches, 0);
-    addToRunTimeSelectionTable(sphWall, meshPatches, dictionary);
-}
+    defineTypeNameAndDebug(meshPatchesWall, 0);
+    addToRunTimeSelectionTable(sphWall, meshPatchesWall, dictionary);
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::walls::meshPatches::meshPatches
+Foam::meshPatchesWall::meshPatchesWall
 (
     const word& name,
     const dictionary& dict,
@@ -129,7 +126,7 @@ Foam::walls::meshPatches::meshPatches
         }
         planes_.append
         (
-            new plane(pp.name(), c0, inward/mag(inward), dim)
+            new planeWall(pp.name(), c0, inward/mag(inward), dim)
         );
     }
 }
@@ -137,7 +134,7 @@ Foam::walls::meshPatches::meshPatches
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::walls::meshPatches::contacts
+void Foam::meshPatchesWall::contacts
 (
     const vectorField& x,
     const scalarField& reach,

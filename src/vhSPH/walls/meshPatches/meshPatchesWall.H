@@ -4,7 +4,7 @@
   License: GNU General Public License v3 or later (see COPYING)
 
 Class
-    Foam::walls::meshPatches
+    Foam::meshPatchesWall
 
 Description
     Walls from the patches of the background mesh: each selected patch must
@@ -33,21 +33,19 @@ SourceFiles
 
 namespace Foam
 {
-namespace walls
-{
 
 /*---------------------------------------------------------------------------*\
-                         Class meshPatches Declaration
+                         Class meshPatchesWall Declaration
 \*---------------------------------------------------------------------------*/
 
-class meshPatches
+class meshPatchesWall
 :
     public sphWall
 {
     // Private Data
 
         //- One plane per patch
-        PtrList<plane> planes_;
+        PtrList<planeWall> planes_;
 
 
 public:
@@ -58,7 +56,7 @@ public:
 
     // Constructors
 
-        meshPatches
+        meshPatchesWall
         (
             const word& name,
             const dictionary& dict,
@@ -68,12 +66,12 @@ public:
 
 
     //- Destructor
-    virtual ~meshPatches() = default;
+    virtual ~meshPatchesWall() = default;
 
 
     // Member Functions
 
-        const PtrList<plane>& planes() const
+        const PtrList<planeWall>& planes() const
         {
             return planes_;
         }
@@ -89,7 +87,6 @@ public:
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-} // End namespace walls
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -12,17 +12,14 @@
 
 namespace Foam
 {
-namespace walls
-{
-    defineTypeNameAndDebug(plane, 0);
-    addToRunTimeSelectionTable(sphWall, plane, dictionary);
-}
+    defineTypeNameAndDebug(planeWall, 0);
+    addToRunTimeSelectionTable(sphWall, planeWall, dictionary);
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::walls::plane::plane
+Foam::planeWall::planeWall
 (
     const word& name,
     const dictionary& dict,
@@ -64,7 +61,7 @@ Foam::walls::plane::plane
 }
 
 
-Foam::walls::plane::plane
+Foam::planeWall::planeWall
 (
     const word& name,
     const point& origin,
@@ -81,7 +78,7 @@ Foam::walls::plane::plane
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::walls::plane::contacts
+void Foam::planeWall::contacts
 (
     const vectorField& x,
     const scalarField& reach,

@@ -4,7 +4,7 @@
   License: GNU General Public License v3 or later (see COPYING)
 
 Class
-    Foam::walls::plane
+    Foam::planeWall
 
 Description
     An infinite plane wall (a line in 2-D, a point in 1-D):
@@ -33,14 +33,12 @@ SourceFiles
 
 namespace Foam
 {
-namespace walls
-{
 
 /*---------------------------------------------------------------------------*\
-                            Class plane Declaration
+                            Class planeWall Declaration
 \*---------------------------------------------------------------------------*/
 
-class plane
+class planeWall
 :
     public sphWall
 {
@@ -61,7 +59,7 @@ public:
 
     // Constructors
 
-        plane
+        planeWall
         (
             const word& name,
             const dictionary& dict,
@@ -70,7 +68,7 @@ public:
         );
 
         //- From a point and a unit normal (meshPatches)
-        plane
+        planeWall
         (
             const word& name,
             const point& origin,
@@ -80,7 +78,7 @@ public:
 
 
     //- Destructor
-    virtual ~plane() = default;
+    virtual ~planeWall() = default;
 
 
     // Member Functions
@@ -124,7 +122,6 @@ public:
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-} // End namespace walls
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -12,17 +12,14 @@
 
 namespace Foam
 {
-namespace walls
-{
-    defineTypeNameAndDebug(polygon, 0);
-    addToRunTimeSelectionTable(sphWall, polygon, dictionary);
-}
+    defineTypeNameAndDebug(polygonWall, 0);
+    addToRunTimeSelectionTable(sphWall, polygonWall, dictionary);
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::walls::polygon::polygon
+Foam::polygonWall::polygonWall
 (
     const word& name,
     const dictionary& dict,
@@ -81,7 +78,7 @@ Foam::walls::polygon::polygon
 
 // * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
 
-bool Foam::walls::polygon::inside
+bool Foam::polygonWall::inside
 (
     const UList<point>& polygon,
     const point& p
@@ -109,7 +106,7 @@ bool Foam::walls::polygon::inside
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::vectorField Foam::walls::polygon::chainNormals
+Foam::vectorField Foam::polygonWall::chainNormals
 (
     const UList<point>& points,
     const bool closed,
@@ -138,7 +135,7 @@ Foam::vectorField Foam::walls::polygon::chainNormals
 }
 
 
-void Foam::walls::polygon::chainContacts
+void Foam::polygonWall::chainContacts
 (
     const UList<point>& points,
     const UList<vector>& edgeNormals,
@@ -189,7 +186,7 @@ void Foam::walls::polygon::chainContacts
 }
 
 
-void Foam::walls::polygon::contacts
+void Foam::polygonWall::contacts
 (
     const vectorField& x,
     const scalarField& reach,

@@ -4,7 +4,7 @@
   License: GNU General Public License v3 or later (see COPYING)
 
 Class
-    Foam::walls::polygon
+    Foam::polygonWall
 
 Description
     A closed polygon in the x-y plane, the fluid inside or outside.  Every
@@ -37,14 +37,12 @@ SourceFiles
 
 namespace Foam
 {
-namespace walls
-{
 
 /*---------------------------------------------------------------------------*\
-                           Class polygon Declaration
+                           Class polygonWall Declaration
 \*---------------------------------------------------------------------------*/
 
-class polygon
+class polygonWall
 :
     public sphWall
 {
@@ -112,7 +110,7 @@ public:
 
     // Constructors
 
-        polygon
+        polygonWall
         (
             const word& name,
             const dictionary& dict,
@@ -122,7 +120,7 @@ public:
 
 
     //- Destructor
-    virtual ~polygon() = default;
+    virtual ~polygonWall() = default;
 
 
     // Member Functions
@@ -138,7 +136,6 @@ public:
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-} // End namespace walls
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -13,17 +13,14 @@
 
 namespace Foam
 {
-namespace walls
-{
-    defineTypeNameAndDebug(polyline, 0);
-    addToRunTimeSelectionTable(sphWall, polyline, dictionary);
-}
+    defineTypeNameAndDebug(polylineWall, 0);
+    addToRunTimeSelectionTable(sphWall, polylineWall, dictionary);
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::walls::polyline::polyline
+Foam::polylineWall::polylineWall
 (
     const word& name,
     const dictionary& dict,
@@ -58,13 +55,13 @@ Foam::walls::polyline::polyline
     {
         points_[i].z() = 0;
     }
-    edgeNormals_ = polygon::chainNormals(points_, false, fluidLeft, dict);
+    edgeNormals_ = polygonWall::chainNormals(points_, false, fluidLeft, dict);
 }
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::scalar Foam::walls::polyline::side(const point& p) const
+Foam::scalar Foam::polylineWall::side(const point& p) const
 {
     // The closest point of the chain: segment s, parameter t
     const label nEdges = edgeNormals_.size();
@@ -106,7 +103,7 @@ Foam::scalar Foam::walls::polyline::side(const point& p) const
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::walls::polyline::contacts
+void Foam::polylineWall::contacts
 (
     const vectorField& x,
     const scalarField& reach,
@@ -116,7 +113,7 @@ void Foam::walls::polyline::contacts
     forAll(x, i)
     {
         const point p(x[i].x(), x[i].y(), 0);
-        polygon::chainContacts
+        polygonWall::chainContacts
         (
             points_, edgeNormals_, false, p, side(p), reach[i], i, result
         );

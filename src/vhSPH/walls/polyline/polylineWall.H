@@ -4,7 +4,7 @@
   License: GNU General Public License v3 or later (see COPYING)
 
 Class
-    Foam::walls::polyline
+    Foam::polylineWall
 
 Description
     An open chain of segments in the x-y plane (a sloping bank, a breakwater
@@ -40,14 +40,12 @@ SourceFiles
 
 namespace Foam
 {
-namespace walls
-{
 
 /*---------------------------------------------------------------------------*\
-                           Class polyline Declaration
+                           Class polylineWall Declaration
 \*---------------------------------------------------------------------------*/
 
-class polyline
+class polylineWall
 :
     public sphWall
 {
@@ -74,7 +72,7 @@ public:
 
     // Constructors
 
-        polyline
+        polylineWall
         (
             const word& name,
             const dictionary& dict,
@@ -84,7 +82,7 @@ public:
 
 
     //- Destructor
-    virtual ~polyline() = default;
+    virtual ~polylineWall() = default;
 
 
     // Member Functions
@@ -100,7 +98,6 @@ public:
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-} // End namespace walls
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -45,13 +45,6 @@ class sphWalls
         PtrList<sphWall> walls_;
 
 
-    // Private Member Functions
-
-        //- Signed distance of p to a symmetry plane or mirror wall
-        //- (positive in the fluid)
-        static scalar mirrorDistance(const sphWall& wall, const point& p);
-
-
 public:
 
     //- A particle behind a wall
@@ -111,6 +104,10 @@ public:
             const wallContacts& contacts,
             const vectorField& x
         ) const;
+
+        //- Signed distance of p to a symmetry plane or mirror wall
+        //- (positive in the fluid)
+        static scalar mirrorDistance(const sphWall& wall, const point& p);
 
         //- The symmetry planes (point, unit normal)
         List<Pair<vector>> mirrors() const;

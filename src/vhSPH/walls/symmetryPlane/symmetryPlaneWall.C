@@ -12,17 +12,14 @@
 
 namespace Foam
 {
-namespace walls
-{
-    defineTypeNameAndDebug(symmetryPlane, 0);
-    addToRunTimeSelectionTable(sphWall, symmetryPlane, dictionary);
-}
+    defineTypeNameAndDebug(symmetryPlaneWall, 0);
+    addToRunTimeSelectionTable(sphWall, symmetryPlaneWall, dictionary);
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::walls::symmetryPlane::symmetryPlane
+Foam::symmetryPlaneWall::symmetryPlaneWall
 (
     const word& name,
     const dictionary& dict,

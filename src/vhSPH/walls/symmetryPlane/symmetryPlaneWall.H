@@ -4,7 +4,7 @@
   License: GNU General Public License v3 or later (see COPYING)
 
 Class
-    Foam::walls::symmetryPlane
+    Foam::symmetryPlaneWall
 
 Description
     A plane of symmetry: particles within reach of it interact with the
@@ -40,14 +40,12 @@ SourceFiles
 
 namespace Foam
 {
-namespace walls
-{
 
 /*---------------------------------------------------------------------------*\
-                        Class symmetryPlane Declaration
+                        Class symmetryPlaneWall Declaration
 \*---------------------------------------------------------------------------*/
 
-class symmetryPlane
+class symmetryPlaneWall
 :
     public sphWall
 {
@@ -65,7 +63,7 @@ public:
 
     // Constructors
 
-        symmetryPlane
+        symmetryPlaneWall
         (
             const word& name,
             const dictionary& dict,
@@ -75,7 +73,7 @@ public:
 
 
     //- Destructor
-    virtual ~symmetryPlane() = default;
+    virtual ~symmetryPlaneWall() = default;
 
 
     // Member Functions
@@ -103,7 +101,6 @@ public:
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-} // End namespace walls
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

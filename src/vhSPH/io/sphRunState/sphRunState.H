@@ -1,0 +1,62 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Class
+    Foam::sphRunState
+
+Description
+    What an exact restart needs beyond the particle fields, written as
+    <time>/uniform/vhSPHState: the exact time and step index, the last step
+    and the reference step, the energy dissipated and its last rate, the
+    initial energy (for the energy budget) and the wall crossings so far.
+
+SourceFiles
+    sphRunState.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef vhSPH_sphRunState_H
+#define vhSPH_sphRunState_H
+
+#include "dictionary.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class sphRunState Declaration
+\*---------------------------------------------------------------------------*/
+
+struct sphRunState
+{
+    scalar time = 0;
+    label timeIndex = 0;
+    scalar deltaT = 0;
+    scalar referenceDeltaT = 0;
+    scalar dissipatedEnergy = 0;
+    scalar dissipationRate = 0;
+    scalar initialEnergy = 0;
+    label wallCrossings = 0;
+    label nParticles = 0;
+
+    //- As a dictionary (the file's contents)
+    dictionary dict() const;
+
+    //- From the dictionary of a written state
+    static sphRunState read(const dictionary& dict);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,152 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Class
+    Foam::sphRegion
+
+Description
+    A region that sphSetParticles fills with particles (a sub-dictionary of
+    regions in system/sphSetParticlesDict), run-time selected by its type:
+      - box       min, max
+      - circle    centre, radius (2-D)
+      - annulus   centre, innerRadius, outerRadius (2-D)
+      - polygon   points (2-D, closed)
+    Every region gives the density of its particles, as rho or (shallow
+    water) depth, and optionally their velocity U.
+
+SourceFiles
+    sphRegion.C
+    sphRegionNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef vhSPH_sphRegion_H
+#define vhSPH_sphRegion_H
+
+#include "dictionary.H"
+#include "boundBox.H"
+#include "runTimeSelectionTables.H"
+#include "autoPtr.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class sphRegion Declaration
+\*---------------------------------------------------------------------------*/
+
+class sphRegion
+{
+protected:
+
+    // Protected Data
+
+        //- Name (the sub-dictionary keyword)
+        const word name_;
+
+        //- Number of space dimensions
+        const label dim_;
+
+        //- Density of the particles (rho, or rhoW times the depth)
+        scalar rho_;
+
+        //- Velocity of the particles
+        vector U_;
+
+
+    // Protected Member Functions
+
+        //- FatalIOError unless the case is 2-D
+        void require2D(const dictionary& dict) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("sphRegion");
+
+
+    // Declare run-time constructor selection table
+
+        declareRunTimeSelectionTable
+        (
+            autoPtr,
+            sphRegion,
+            dictionary,
+            (
+                const word& name,
+                const dictionary& dict,
+                const label dim,
+                const scalar rhoW
+            ),
+            (name, dict, dim, rhoW)
+        );
+
+
+    // Constructors
+
+        //- The common entries, after a check that dict holds only them and
+        //- the type's own keywords; rhoW > 0 (shallow water) allows depth
+        sphRegion
+        (
+            const word& name,
+            const dictionary& dict,
+            const label dim,
+            const scalar rhoW,
+            const wordList& ownKeywords
+        );
+
+
+    // Selectors
+
+        static autoPtr<sphRegion> New
+        (
+            const word& name,
+            const dictionary& dict,
+            const label dim,
+            const scalar rhoW
+        );
+
+
+    //- Destructor
+    virtual ~sphRegion() = default;
+
+
+    // Member Functions
+
+        const word& name() const
+        {
+            return name_;
+        }
+
+        scalar rho() const
+        {
+            return rho_;
+        }
+
+        const vector& U() const
+        {
+            return U_;
+        }
+
+        //- Whether the region holds p (in the directions of motion)
+        virtual bool contains(const point& p) const = 0;
+
+        //- A box that holds the region
+        virtual boundBox bounds() const = 0;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
