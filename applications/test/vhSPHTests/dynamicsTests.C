@@ -469,6 +469,77 @@ TEST_CASE("results do not depend on the number of threads", "[threads]")
 }
 
 
+TEST_CASE("results do not depend on the storage order (the carried fields)", "[registry]")
+{
+    // Reordering moves only the fields the registry marks carried; the
+    // rest are solved again each step.  If a field the step needs were not
+    // carried, reordering every step, or starting from a shuffled cloud,
+    // would change the result
+    auto run = [](const label reorderInterval, const bool shuffle)
+    {
+        testModel tm
+        (
+            swProps
+            (
+                2,
+                " periodic { y (0 0.5); } reorderInterval "
+              + std::to_string(reorderInterval)
+              + "; dissipation { type artificialViscosity; alpha 0.1; }"
+            ),
+            "back { type plane; point (0 0 0); normal (1 0 0); }"
+            " front { type plane; point (1.2 0 0); normal (-1 0 0); boundary mirror; }"
+        );
+        fillLattice(tm.cloud(), 2, labelVector(40, 20, 1), 0.025, 1000, 0.1);
+        if (shuffle)
+        {
+            labelList order(identity(tm.cloud().size()));
+            Random rnd(99);
+            forAll(order, i)
+            {
+                std::swap(order[i], order[i + rnd.position<label>(0, order.size() - 1 - i)]);
+            }
+            tm.cloud().reorder(order);
+        }
+        tm().initialise();
+        for (label step = 0; step < 40; ++step)
+        {
+            tm().step(tm().stableDeltaT(0.3));
+        }
+        // back in id order
+        sphCloud c(tm.cloud());
+        labelList byId(c.size());
+        forAll(c.id, i) byId[c.id[i]] = i;
+        c.reorder(byId);
+        return c;
+    };
+    const sphCloud never = run(0, false);
+    const sphCloud every = run(1, false);
+    const sphCloud shuffled = run(0, true);
+    label differ = 0;
+    for (const sphCloud* other : {&every, &shuffled})
+    {
+        forAll(never.position, i)
+        {
+            if
+            (
+                never.position[i] != other->position[i]
+             || never.velocity[i] != other->velocity[i]
+             || never.acceleration[i] != other->acceleration[i]
+             || never.density[i] != other->density[i]
+             || never.smoothingLength[i] != other->smoothingLength[i]
+             || never.densityRate[i] != other->densityRate[i]
+            )
+            {
+                ++differ;
+            }
+        }
+    }
+    WARN("reordered every step / shuffled against never reordered: " << differ
+        << " of " << 2*never.size() << " particle states differ in any bit");
+    CHECK(differ == 0);
+}
+
+
 // ************************************************************************* //
 
 
