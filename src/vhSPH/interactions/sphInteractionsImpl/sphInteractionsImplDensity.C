@@ -38,7 +38,7 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
     scalarField residual(n, Zero);
 
     const scalar f0 = Shape::f(0);
-    const scalar qMax = kernelShapes::supportRadius;
+    constexpr scalar qMax = kernelShapes::supportRadius;
     const bool variableH = controls.variableH;
     const scalar tol = controls.tolerance;
     const label maxIter = controls.maxIterations;
