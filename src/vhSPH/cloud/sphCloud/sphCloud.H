@@ -13,6 +13,11 @@ Description
     with their file name and flags, so that the jobs that go over every
     field (sizing, reordering, reading, writing, transfer) are written once.
 
+    In a parallel run the fields hold, after the particles of this rank,
+    during a step, a halo: copies of the particles of other ranks within
+    reach of these (nLocal() of size()), whose fields the pair loops read
+    as those of any particle and which no loop over particles writes.
+
 SourceFiles
     sphCloud.C
     sphCloudI.H
@@ -22,9 +27,10 @@ SourceFiles
 #ifndef vhSPH_sphCloud_H
 #define vhSPH_sphCloud_H
 
-#include "vectorField.H"
-#include "scalarField.H"
-#include "labelField.H"
+#include "DynamicField.H"
+#include "vector.H"
+#include "Istream.H"
+#include "Ostream.H"
 #include "sphCloudFields.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -48,7 +54,9 @@ public:
         required = 4,
         restart = 8,
         carried = 16,
-        geometry = 32
+        geometry = 32,
+        haloSearch = 64,
+        haloForces = 128
     };
 
     //- A field's name (its file) and flags, as forAllFields gives them
@@ -67,10 +75,20 @@ public:
     // Public Data: the fields of the registry, sized together by setSize
 
         #define vhSPH_declareField(Type, member, file, flags, init)          \
-            Field<Type> member;
+            DynamicField<Type> member;
         VHSPH_CLOUD_FIELDS(vhSPH_declareField)
         #undef vhSPH_declareField
 
+
+private:
+
+    // Private Data
+
+        //- Number of halo particles at the end of the fields
+        label nHalo_ = 0;
+
+
+public:
 
     // Constructors
 
@@ -79,13 +97,54 @@ public:
 
     // Member Functions
 
+        //- Number of particles, the halo included
         label size() const
         {
             return position.size();
         }
 
-        //- Resize every field (new particles take the initial values)
+        //- Number of particles of this rank (without the halo)
+        label nLocal() const
+        {
+            return position.size() - nHalo_;
+        }
+
+        //- Number of halo particles
+        label nHalo() const
+        {
+            return nHalo_;
+        }
+
+        //- Resize every field (new particles take the initial values); no
+        //- halo
         void setSize(const label n);
+
+        //- Room for n halo particles after the local ones (initial values)
+        void setHalo(const label n);
+
+        //- Remove the halo
+        void clearHalo();
+
+        //- Keep only the local particles listed, in that order (the halo
+        //- is removed)
+        void subset(const labelUList& keep);
+
+        //- Write the fields that have any of the flags, of the particles
+        //- listed
+        void pack
+        (
+            Ostream& os,
+            const labelUList& which,
+            const unsigned flags
+        ) const;
+
+        //- Read what pack wrote into the particles from index start on
+        //- (which must exist); returns the number read
+        label unpack(Istream& is, const label start, const unsigned flags);
+
+        //- Append the local particles that pack wrote (the other fields
+        //- take their initial values); the halo must be empty
+        void append(Istream& is, const unsigned flags);
 
         //- Reorder the carried fields, new[i] = old[order[i]]; the others
         //- keep their size (they are solved again before they are read)

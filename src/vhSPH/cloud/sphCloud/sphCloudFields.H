@@ -23,9 +23,13 @@ Description
       carried   moves with its particle: reordering, transfer to another
                 rank, removal; the others are solved again each step
       geometry  written as the cloud's positions file, with the cells
+      haloSearch  sent to the ranks whose particles are within reach, before
+                the density solve (the search and the density sums)
+      haloForces  sent to them after it (the forces; p and c follow from rho)
 
     Per particle I (equation numbers of the paper):
-      - position x, velocity v (at the step, v^n), acceleration a^n
+      - position x, velocity v (at the step, v^n), acceleration a^n, and
+        during a step the velocity at the half step v^(n+1/2) (59)
       - mass m, density rho (for shallow water rho_w times the depth, 63)
       - smoothing length h and the constant rho h^d = hConstant (8)
       - densityRate (25) and that of the step before (the guess 57)
@@ -40,23 +44,24 @@ Description
 
 //    type    member             file name           flags                                  initial
 #define VHSPH_CLOUD_FIELDS(FIELD)                                                                  \
-FIELD(vector, position,          "positions",        geometry|written|initial|required|carried, Zero) \
-FIELD(vector, velocity,          "U",                written|initial|carried,                 Zero)  \
+FIELD(vector, position,          "positions",        geometry|written|initial|required|carried|haloSearch, Zero) \
+FIELD(vector, velocity,          "U",                written|initial|carried|haloSearch,    Zero)  \
 FIELD(vector, acceleration,      "acceleration",     written|restart|carried,               Zero)  \
-FIELD(scalar, mass,              "mass",             written|initial|required|carried,        Zero)  \
-FIELD(scalar, density,           "rho",              written|initial|required|carried,        Zero)  \
-FIELD(scalar, smoothingLength,   "smoothingLength",  written|restart|carried,               Zero)  \
+FIELD(vector, halfStepVelocity,  "halfStepVelocity", carried,                               Zero)  \
+FIELD(scalar, mass,              "mass",             written|initial|required|carried|haloSearch, Zero)  \
+FIELD(scalar, density,           "rho",              written|initial|required|carried|haloForces, Zero)  \
+FIELD(scalar, smoothingLength,   "smoothingLength",  written|restart|carried|haloSearch|haloForces, Zero)  \
 FIELD(scalar, hConstant,         "hConstant",        carried,                               Zero)  \
 FIELD(scalar, densityRate,       "densityRate",      written|restart|carried,               Zero)  \
 FIELD(scalar, densityRateOld,    "densityRateOld",   written|restart|carried,               Zero)  \
 FIELD(scalar, pressure,          "p",                written,                               Zero)  \
 FIELD(scalar, soundSpeed,        "soundSpeed",       0,                                     Zero)  \
 FIELD(scalar, internalEnergy,    "internalEnergy",   0,                                     Zero)  \
-FIELD(scalar, beta,              "beta",             0,                                     Zero)  \
+FIELD(scalar, beta,              "beta",             haloForces,                            Zero)  \
 FIELD(scalar, wallGamma,         "wallCorrection",   written,                               1.0)   \
 FIELD(label,  nNeighbours,       "nNeighbours",      written,                               Zero)  \
 FIELD(label,  densityIterations, "densityIterations", written,                              Zero)  \
-FIELD(label,  id,                "origId",           written|initial|carried,                 -1)    \
+FIELD(label,  id,                "origId",           written|initial|carried|haloSearch,    -1)    \
 FIELD(label,  origProcId,        "origProcId",       written|initial|carried,                 Zero)
 
 #endif

@@ -79,7 +79,8 @@ public:
             const neighbourSearch& neighbours,
             const sphGhosts& ghosts,
             const vectorField& U,
-            vectorField& accel
+            vectorField& accel,
+            const haloFill& fillHalo
         ) const
         {
             return interactions.artificialViscosity

@@ -88,12 +88,13 @@ public:
             const neighbourSearch& neighbours,
             const sphGhosts& ghosts,
             const vectorField& U,
-            vectorField& accel
+            vectorField& accel,
+            const haloFill& fillHalo
         ) const
         {
             return interactions.newtonianViscosity
             (
-                cloud, neighbours, ghosts, nu_, U, accel
+                cloud, neighbours, ghosts, nu_, U, accel, fillHalo
             );
         }
 

@@ -69,7 +69,8 @@ public:
             const neighbourSearch&,
             const sphGhosts&,
             const vectorField&,
-            vectorField&
+            vectorField&,
+            const haloFill&
         ) const
         {
             return 0;

@@ -96,7 +96,8 @@ public:
             const neighbourSearch& neighbours,
             const sphGhosts& ghosts,
             const vectorField& U,
-            vectorField& accel
+            vectorField& accel,
+            const haloFill& fillHalo
         ) const = 0;
 
         //- The pair viscosity to evaluate with the internal forces, in

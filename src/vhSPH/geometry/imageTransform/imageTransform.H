@@ -20,6 +20,7 @@ SourceFiles
 #ifndef vhSPH_imageTransform_H
 #define vhSPH_imageTransform_H
 
+#include "point.H"
 #include "tensor.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

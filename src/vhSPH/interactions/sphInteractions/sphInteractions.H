@@ -47,6 +47,8 @@ SourceFiles
 #include "sphKernel.H"
 #include "runTimeSelectionTables.H"
 #include "boolList.H"
+#include "tensorField.H"
+#include <functional>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -115,6 +117,11 @@ struct densityStatistics
     //- Particles held at the largest h
     label nCapped = 0;
 };
+
+
+//- Fills the halo entries (after the local ones) of a per-particle field
+//- from the ranks that own them, in a parallel run (empty in serial)
+typedef std::function<void(tensorField&)> haloFill;
 
 
 //- Values interpolated at query points (sphPointInterpolation)
@@ -228,7 +235,8 @@ public:
             const sphGhosts& ghosts,
             const scalar nu,
             const vectorField& U,
-            vectorField& accel
+            vectorField& accel,
+            const haloFill& fillHalo = haloFill()
         ) const = 0;
 
         //- Add Monaghan's artificial viscosity (alpha, beta) for the

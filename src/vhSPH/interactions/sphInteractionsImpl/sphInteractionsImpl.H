@@ -151,7 +151,8 @@ public:
             const sphGhosts& ghosts,
             const scalar nu,
             const vectorField& U,
-            vectorField& accel
+            vectorField& accel,
+            const haloFill& fillHalo = haloFill()
         ) const;
 
         virtual scalar artificialViscosity

@@ -26,6 +26,7 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::artificialViscosity
 ) const
 {
     const label n = cloud.size();
+    const label nLocal = cloud.nLocal();
     const vectorField& x = cloud.position;
     const scalarField& m = cloud.mass;
     const scalarField& rho = cloud.density;
@@ -39,9 +40,9 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::artificialViscosity
     (
         [&](const label i, const label* nbrs, const label nNbrs)
         {
-            if (i >= n)
+            if (i >= nLocal)
             {
-                return;
+                return;     // a halo particle or a ghost
             }
             const point xi = x[i];
             const vector vi = U[i];
@@ -86,7 +87,7 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::artificialViscosity
     );
 
     scalar sum = 0;
-    for (label i = 0; i < n; ++i)
+    for (label i = 0; i < nLocal; ++i)
     {
         sum += power[i];
     }

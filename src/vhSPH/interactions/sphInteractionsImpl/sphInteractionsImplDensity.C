@@ -26,6 +26,7 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
 ) const
 {
     const label n = cloud.size();
+    const label nLocal = cloud.nLocal();
     const vectorField& x = cloud.position;
     const scalarField& m = cloud.mass;
     const neighbourDecoder nbr(x, ghosts, neighbours);
@@ -54,9 +55,10 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
     (
         [&](const label i, const label* nbrs, const label nNbrs)
         {
-            if (i >= n)
+            if (i >= nLocal)
             {
-                return;     // a ghost: it takes its parent's density
+                return;     // a ghost takes its parent's density, a halo
+                            // particle the one its own rank solves
             }
             const point xi = x[i];
             scalar rhoi = rho[i];
@@ -199,7 +201,7 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
 
     // Statistics, in particle order
     densityStatistics stats;
-    for (label i = 0; i < n; ++i)
+    for (label i = 0; i < nLocal; ++i)
     {
         const label iter = cloud.densityIterations[i];
         stats.totalIterations += iter;

@@ -53,8 +53,9 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::internalForces
     const scalar avAlpha = viscosity.alpha;
     const scalar avBeta = viscosity.beta;
     const scalarField& c = cloud.soundSpeed;
-    scalarField power(av ? cloud.size() : 0, Zero);
+    scalarField power(av ? cloud.size() : 0, Zero);   // zero for the halo
     const label n = cloud.size();
+    const label nLocal = cloud.nLocal();
     const vectorField& x = cloud.position;
     const vectorField& v = cloud.velocity;
     const scalarField& m = cloud.mass;
@@ -105,6 +106,10 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::internalForces
                 }
                 ghostForce[gi] = f;
                 return;
+            }
+            if (i >= nLocal)
+            {
+                return;     // a halo particle: its own rank's
             }
 
             const point xi = x[i];

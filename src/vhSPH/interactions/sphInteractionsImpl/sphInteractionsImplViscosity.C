@@ -27,6 +27,7 @@ void Foam::sphInteractionsImpl<Shape>::viscousStress
 ) const
 {
     const label n = cloud.size();
+    const label nLocal = cloud.nLocal();
     const vectorField& x = cloud.position;
     const scalarField& m = cloud.mass;
     const scalarField& rho = cloud.density;
@@ -35,15 +36,15 @@ void Foam::sphInteractionsImpl<Shape>::viscousStress
 
     B.resize(n);
     S.resize(n);
-    potential.setSize(n);
+    potential.setSize(n, Zero);     // zero for the halo
 
     neighbours.forAllParticles
     (
         [&](const label i, const label* nbrs, const label nNbrs)
         {
-            if (i >= n)
+            if (i >= nLocal)
             {
-                return;
+                return;     // a halo particle or a ghost
             }
             const point xi = x[i];
             const Vector vi = toEigen(U[i]);
@@ -92,10 +93,12 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::newtonianViscosity
     const sphGhosts& ghosts,
     const scalar nu,
     const vectorField& U,
-    vectorField& accel
+    vectorField& accel,
+    const haloFill& fillHalo
 ) const
 {
     const label n = cloud.size();
+    const label nLocal = cloud.nLocal();
     const vectorField& x = cloud.position;
     const scalarField& m = cloud.mass;
     const scalarField& rho = cloud.density;
@@ -105,6 +108,28 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::newtonianViscosity
     std::vector<Matrix> B, S;
     scalarField potential;
     viscousStress(cloud, neighbours, ghosts, nu, U, B, S, potential);
+
+    // The halo's B and S from the ranks that own them
+    if (cloud.nHalo() && fillHalo)
+    {
+        for (std::vector<Matrix>* M : {&B, &S})
+        {
+            tensorField T(n, Zero);
+            for (label i = 0; i < nLocal; ++i)
+            {
+                for (int a = 0; a < Dim; ++a)
+                    for (int b = 0; b < Dim; ++b)
+                        T[i](a, b) = (*M)[i](a, b);
+            }
+            fillHalo(T);
+            for (label i = nLocal; i < n; ++i)
+            {
+                for (int a = 0; a < Dim; ++a)
+                    for (int b = 0; b < Dim; ++b)
+                        (*M)[i](a, b) = T[i](a, b);
+            }
+        }
+    }
 
     // S_J B_J of a neighbour, through a mirror image if there is one
     auto SB = [&](const label entry, const label j) -> Matrix
@@ -153,6 +178,10 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::newtonianViscosity
                 for (int c = 0; c < Dim; ++c) ghostT[gi][c] = T(c);
                 return;
             }
+            if (i >= nLocal)
+            {
+                return;     // a halo particle: its own rank's
+            }
 
             const point xi = x[i];
             const scalar invHi = 1/h[i];
@@ -192,14 +221,14 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::newtonianViscosity
     transferGhostForces(ghosts, ghostT, Tvis);
 
     #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
+    for (label i = 0; i < nLocal; ++i)
     {
         accel[i] -= Tvis[i]/m[i];
     }
 
     // 2 pi_dis = sum v . T_vis  (Euler: pi_dis is quadratic in v)
     scalar sum = 0;
-    for (label i = 0; i < n; ++i)
+    for (label i = 0; i < nLocal; ++i)
     {
         sum += potential[i];
     }
@@ -222,7 +251,7 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::dissipativePotential
     viscousStress(cloud, neighbours, ghosts, nu, U, B, S, potential);
 
     scalar sum = 0;
-    forAll(potential, i)
+    for (label i = 0; i < cloud.nLocal(); ++i)
     {
         sum += potential[i];
     }

@@ -93,7 +93,11 @@ Foam::sphModel::sphModel
     bodyForce_(inPlane(g)),
     periodic_(periodicBox::read(dict, bounds, dim_)),
     cloud_(),
-    halfStepVelocity_(),
+    parallel_(Pstream::parRun()),
+    partition_(bounds, dim_),
+    halo_(),
+    fillHalo_(),
+    maxImbalance_(1.1),
     search_(dim_, periodic_, walls_.mirrors()),
     ghosts_(),
     contacts_(),
@@ -120,6 +124,14 @@ Foam::sphModel::sphModel
             "wallBarrier", "reorderInterval", "meshFields"
         }
     );
+
+    if (parallel_)
+    {
+        fillHalo_ = [this](tensorField& values)
+        {
+            halo_.fill(values, cloud_.nLocal());
+        };
+    }
 
     // Shallow water: gravity acts through the depth; what of g lies in the
     // plane of motion acts as a body force (a tilted bed)
@@ -157,6 +169,7 @@ void Foam::sphModel::initialise()
     computeAccelerations(cloud_.velocity);
     cloud_.densityRateOld = cloud_.densityRate;
     lastDeltaT_ = 0;
+    cloud_.clearHalo();
     collectStatistics();
 }
 
@@ -184,7 +197,15 @@ void Foam::sphModel::restart()
     // The lists and contacts of the written state (the time step's barrier
     // limit and the statistics use them), as the run that wrote it had them
     buildLists();
+    cloud_.clearHalo();
     collectStatistics();
+}
+
+
+void Foam::sphModel::setDomain(const boundBox& bb)
+{
+    domain_ = bb;
+    partition_ = sphPartition(bb, dim_);
 }
 
 
@@ -193,7 +214,7 @@ Foam::scalar Foam::sphModel::stableDeltaT(const scalar maxCo) const
     scalar dt = GREAT;
     scalar hMin = GREAT;
     const sphCloud& c = cloud_;
-    const label n = c.size();
+    const label n = c.nLocal();
     #pragma omp parallel for schedule(static) reduction(min:dt, hMin)
     for (label i = 0; i < n; ++i)
     {
@@ -219,7 +240,7 @@ Foam::scalar Foam::sphModel::stableDeltaT(const scalar maxCo) const
 Foam::scalar Foam::sphModel::referenceDeltaT(const scalar maxCo) const
 {
     scalar hMin = GREAT;
-    forAll(cloud_.smoothingLength, i)
+    for (label i = 0; i < cloud_.nLocal(); ++i)
     {
         hMin = min(hMin, cloud_.smoothingLength[i]);
     }
@@ -233,7 +254,7 @@ Foam::sphModel::totals Foam::sphModel::computeTotals() const
 {
     totals t;
     const sphCloud& c = cloud_;
-    forAll(c.position, i)
+    for (label i = 0; i < c.nLocal(); ++i)
     {
         const scalar m = c.mass[i];
         const vector& v = c.velocity[i];
@@ -260,7 +281,7 @@ Foam::sphModel::totals Foam::sphModel::computeTotals() const
 Foam::scalar Foam::sphModel::internalEnergy() const
 {
     scalar sum = 0;
-    forAll(cloud_.density, i)
+    for (label i = 0; i < cloud_.nLocal(); ++i)
     {
         sum += cloud_.mass[i]*eos_->pi(cloud_.density[i]);
     }
@@ -273,7 +294,6 @@ Foam::scalar Foam::sphModel::bytesPerParticle() const
     const label n = max(cloud_.size(), label(1));
     const size_t bytes =
         sphCloud::bytesPerParticle()*cloud_.size()
-      + halfStepVelocity_.size()*sizeof(vector)
       + search_.byteSize()
       + searchRadius_.size()*sizeof(scalar)
       + contacts_.offsets.size()*sizeof(label)

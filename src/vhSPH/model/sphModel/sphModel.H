@@ -69,6 +69,8 @@ SourceFiles
 #include "sphWalls.H"
 #include "contactBarrier.H"
 #include "neighbourSearch.H"
+#include "sphPartition.H"
+#include "sphHalo.H"
 #include "boundBox.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -131,6 +133,13 @@ public:
         label nMirrorSwaps = 0;
         label nReflected = 0;
 
+        //- Parallel runs: particles moved between ranks at the last
+        //- distribute(), rebalancings so far, and the largest rank's count
+        //- over the mean
+        label nMigrated = 0;
+        label nRebalanced = 0;
+        scalar imbalance = 1;
+
         //- A particle that left the domain in the drift (or -1): the step
         //- stopped there
         label outside = -1;
@@ -177,8 +186,17 @@ private:
         //- The particles
         sphCloud cloud_;
 
-        //- The velocity at the half step, v(n+1/2), during a step
-        vectorField halfStepVelocity_;
+        //- A parallel run: which rank computes which particle, the halo of
+        //- particles of other ranks, and what fills the halo of per-particle
+        //- lists of the pair loops
+        const bool parallel_;
+        sphPartition partition_;
+        sphHalo halo_;
+        haloFill fillHalo_;
+
+        //- Largest rank's share over the mean before the particles are
+        //- distributed again
+        scalar maxImbalance_;
 
         //- Neighbour lists, mirror ghosts, wall contacts and the radii they
         //- used
@@ -242,7 +260,11 @@ private:
             //- The first guess of the density from its rate (57), and h
             void predictDensity(const scalar dt);
 
-            //- Lists for the current positions and smoothing lengths
+            //- The velocity of the forces, v(n+1/2) + dt/2 a(n)
+            void predictVelocity(const scalar dt);
+
+            //- Lists for the current positions and smoothing lengths (in
+            //- parallel, with the halo of the other ranks' particles)
             void buildLists();
 
             //- Solve the density (rebuilding lists while h outgrows them),
@@ -313,7 +335,10 @@ public:
             void setLastDeltaT(const scalar dt) { lastDeltaT_ = dt; }
             void setStepIndex(const label i) { stepIndex_ = i; }
             void setReflectCrossings(const bool b) { reflectCrossings_ = b; }
-            void setDomain(const boundBox& bb) { domain_ = bb; }
+            void setDomain(const boundBox& bb);
+            const sphPartition& partition() const { return partition_; }
+            sphPartition& partition() { return partition_; }
+            sphHalo& halo() { return halo_; }
 
             sphCloud& cloud() { return cloud_; }
             const sphCloud& cloud() const { return cloud_; }
@@ -332,9 +357,15 @@ public:
             //- restart continues the run exactly
             void restart();
 
-            //- Advance by dt (kick-drift-kick, see above).  False, with the
-            //- step unfinished, when a particle left the domain in the drift
-            //- (statistics().outside)
+            //- A parallel run: give every rank about as many particles (when
+            //- the largest share is over maxImbalance times the mean, or when
+            //- asked), and move the particles to the ranks that compute
+            //- them; nothing in serial (collective)
+            void distribute(const bool rebalance);
+
+            //- Advance by dt (kick-drift-kick, see above).  False on every
+            //- rank, with the step unfinished, when a particle left the
+            //- domain in the drift (statistics().outside on its rank)
             bool step(const scalar dt);
 
             //- Stable step (62): maxCo min_I h_I/(c_I + |v_I|), the contact

@@ -13,6 +13,8 @@ Description
 #include "mortonOrder.H"
 #include "finiteValues.H"
 #include "scopedTimer.H"
+#include "PstreamReduceOps.H"
+#include "SubField.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -27,6 +29,7 @@ bool Foam::sphModel::step(const scalar dt)
             return false;
         }
         predictDensity(dt);
+        predictVelocity(dt);
     }
     {
         scopedTimer timer(times_.search);
@@ -39,30 +42,40 @@ bool Foam::sphModel::step(const scalar dt)
     const scalar rateOld = dissipationRate_;
     {
         // Forces at the new positions, with the predicted velocity
-        // v(n+1/2) + dt/2 a(n)
         scopedTimer timer(times_.forces);
         cloud_.densityRateOld = cloud_.densityRate;
         lastDeltaT_ = dt;
-        const label n = cloud_.size();
-        #pragma omp parallel for schedule(static)
-        for (label i = 0; i < n; ++i)
-        {
-            cloud_.velocity[i] =
-                halfStepVelocity_[i] + (0.5*dt)*cloud_.acceleration[i];
-        }
         computeAccelerations(cloud_.velocity);
     }
     {
         scopedTimer timer(times_.integration);
         kick(dt);
         dissipated_ += 0.5*dt*(rateOld + dissipationRate_);
+        cloud_.clearHalo();
         collectStatistics();
     }
     ++stepIndex_;
     times_.steps += 1;
     times_.iterations += stats_.density.totalIterations;
-    times_.particleSteps += cloud_.size();
+    times_.particleSteps += cloud_.nLocal();
     return true;
+}
+
+
+void Foam::sphModel::distribute(const bool rebalance)
+{
+    if (!parallel_)
+    {
+        return;
+    }
+    cloud_.clearHalo();
+    if (rebalance || sphPartition::imbalance(cloud_.nLocal()) > maxImbalance_)
+    {
+        partition_.balance(cloud_);
+        ++stats_.nRebalanced;
+    }
+    stats_.nMigrated = returnReduce(partition_.migrate(cloud_), sumOp<label>());
+    stats_.imbalance = sphPartition::imbalance(cloud_.nLocal());
 }
 
 
@@ -70,7 +83,7 @@ bool Foam::sphModel::step(const scalar dt)
 
 void Foam::sphModel::reorderParticles()
 {
-    const label n = cloud_.size();
+    const label n = cloud_.nLocal();
     // Now and then, store the particles along a Morton (Z-order) curve, so
     // that neighbours are near in memory.  Results do not depend on it: the
     // tree and the order of every sum over neighbours follow from positions
@@ -86,9 +99,8 @@ void Foam::sphModel::reorderParticles()
 
 void Foam::sphModel::kickAndDrift(const scalar dt)
 {
-    const label n = cloud_.size();
-    halfStepVelocity_.setSize(n);
-    vector* __restrict__ vh = halfStepVelocity_.data();
+    const label n = cloud_.nLocal();
+    vector* __restrict__ vh = cloud_.halfStepVelocity.data();
     vector* __restrict__ x = cloud_.position.data();
     const vector* __restrict__ v = cloud_.velocity.cdata();
     const vector* __restrict__ a = cloud_.acceleration.cdata();
@@ -103,8 +115,8 @@ void Foam::sphModel::kickAndDrift(const scalar dt)
 
 bool Foam::sphModel::applyBoundaries()
 {
-    const label n = cloud_.size();
-    vectorField& vHalf = halfStepVelocity_;
+    const label n = cloud_.nLocal();
+    vectorField& vHalf = cloud_.halfStepVelocity;
 
     // A particle behind a mirror wall has swapped places with its image:
     // put it back (x -> G(x), v -> dG/dx v), which leaves the mirrored
@@ -161,10 +173,10 @@ bool Foam::sphModel::applyBoundaries()
         if (first < n)
         {
             stats_.outside = first;
-            return false;
         }
     }
-    return true;
+    // every rank stops when one has a particle out
+    return !returnReduce(stats_.outside >= 0, orOp<bool>());
 }
 
 
@@ -180,7 +192,7 @@ void Foam::sphModel::predictDensity(const scalar dt)
     const scalarField& rate = cloud_.densityRate;
     const scalarField& rateOld = cloud_.densityRateOld;
     const scalar ab2 = lastDeltaT_ > 0 ? 0.5*dt/lastDeltaT_ : 0;
-    const label n = cloud_.size();
+    const label n = cloud_.nLocal();
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
@@ -193,20 +205,57 @@ void Foam::sphModel::predictDensity(const scalar dt)
 }
 
 
+void Foam::sphModel::predictVelocity(const scalar dt)
+{
+    // v(n+1/2) + dt/2 a(n): the velocity of the forces of the step
+    const label n = cloud_.nLocal();
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        cloud_.velocity[i] =
+            cloud_.halfStepVelocity[i] + (0.5*dt)*cloud_.acceleration[i];
+    }
+}
+
+
 void Foam::sphModel::buildLists()
 {
-    const label n = cloud_.size();
-
-    searchRadius_.setSize(n);
     const scalar factor =
         kernel_->supportRadius()
        *(densityControls_.variableH ? 1 + neighbourMargin_ : 1);
+
+    // The particles of other ranks within reach: the halo, after the
+    // local particles
+    if (parallel_)
+    {
+        cloud_.clearHalo();
+        const label nL = cloud_.nLocal();
+        const SubField<vector> xLocal(cloud_.position, nL);
+        const scalarField radius(factor*SubField<scalar>(cloud_.smoothingLength, nL));
+        sphGhosts localGhosts;
+        DynamicList<label> localGhostIds;
+        walls_.buildGhosts
+        (
+            xLocal, radius, SubList<label>(cloud_.id, nL), localGhosts,
+            localGhostIds
+        );
+        halo_.build
+        (
+            xLocal, radius, search_.images(), localGhosts.position,
+            localGhosts.parent, dim_
+        );
+        halo_.exchange(cloud_, sphCloud::haloSearch, true);
+    }
+
+    const label n = cloud_.size();
+    searchRadius_.setSize(n);
     scalar maxRadius = 0;
     for (label i = 0; i < n; ++i)
     {
         searchRadius_[i] = factor*cloud_.smoothingLength[i];
         maxRadius = max(maxRadius, searchRadius_[i]);
     }
+    reduce(maxRadius, maxOp<scalar>());
 
     for (direction k = 0; k < 3; ++k)
     {
@@ -223,9 +272,17 @@ void Foam::sphModel::buildLists()
         }
     }
 
-    walls_.build(cloud_.position, searchRadius_, contacts_);
+    // Wall contacts of the local particles
+    const label nL = cloud_.nLocal();
+    walls_.build
+    (
+        SubField<vector>(cloud_.position, nL),
+        SubField<scalar>(searchRadius_, nL),
+        contacts_
+    );
 
-    // Mirror ghosts: the search runs over the particles and their ghosts
+    // Mirror ghosts of every particle: the search runs over the particles
+    // (and the halo) and their ghosts
     DynamicList<label> ghostIds;
     walls_.buildGhosts
     (
@@ -268,13 +325,21 @@ void Foam::sphModel::solveDensity()
             cloud_, search_, ghosts_, contacts_, *wallCorrection_,
             densityControls_, searchRadius_
         );
-        if (stats_.density.nOutOfReach == 0 || attempt >= 3)
+        const label nOutOfReach =
+            returnReduce(stats_.density.nOutOfReach, sumOp<label>());
+        if (nOutOfReach == 0 || attempt >= 3)
         {
             break;
         }
         // h grew past the lists: rebuild with the new h and continue
         buildLists();
         ++stats_.nRebuilds;
+    }
+
+    // What the forces need of the halo: its density, h and beta
+    if (parallel_)
+    {
+        halo_.exchange(cloud_, sphCloud::haloForces, false);
     }
 
     eos_->correct
@@ -300,7 +365,8 @@ void Foam::sphModel::computeAccelerations(const vectorField& U)
       ? pairPower
       : dissipation_->addAcceleration
         (
-            *interactions_, cloud_, search_, ghosts_, U, cloud_.acceleration
+            *interactions_, cloud_, search_, ghosts_, U, cloud_.acceleration,
+            fillHalo_
         );
 
     barrier_.addAcceleration(cloud_, contacts_, cloud_.acceleration);
@@ -318,19 +384,19 @@ void Foam::sphModel::computeAccelerations(const vectorField& U)
 
 void Foam::sphModel::kick(const scalar dt)
 {
-    const label n = cloud_.size();
+    const label n = cloud_.nLocal();
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
         cloud_.velocity[i] =
-            halfStepVelocity_[i] + (0.5*dt)*cloud_.acceleration[i];
+            cloud_.halfStepVelocity[i] + (0.5*dt)*cloud_.acceleration[i];
     }
 }
 
 
 void Foam::sphModel::collectStatistics()
 {
-    const label n = cloud_.size();
+    const label n = cloud_.nLocal();
     label minN = n ? labelMax : 0, maxN = 0;
     label sumNbrs = 0, sumIter = 0;
     #pragma omp parallel for schedule(static) reduction(min:minN) reduction(max:maxN) reduction(+:sumNbrs, sumIter)
@@ -342,11 +408,18 @@ void Foam::sphModel::collectStatistics()
         sumNbrs += nn;
         sumIter += cloud_.densityIterations[i];
     }
+    if (parallel_)
+    {
+        reduce(minN, minOp<label>());
+        reduce(maxN, maxOp<label>());
+    }
+    const label nAll = returnReduce(n, sumOp<label>());
     stats_.minNeighbours = minN;
     stats_.maxNeighbours = maxN;
-    stats_.meanNeighbours = n ? scalar(sumNbrs)/n : 0;
-    stats_.meanIterations = n ? scalar(sumIter)/n : 0;
-    stats_.behindWall = walls_.behind(contacts_, cloud_.position);
+    stats_.meanNeighbours = nAll ? scalar(returnReduce(sumNbrs, sumOp<label>()))/nAll : 0;
+    stats_.meanIterations = nAll ? scalar(returnReduce(sumIter, sumOp<label>()))/nAll : 0;
+    stats_.behindWall =
+        walls_.behind(contacts_, SubField<vector>(cloud_.position, n));
 }
 
 

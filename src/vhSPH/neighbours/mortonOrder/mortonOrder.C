@@ -42,22 +42,7 @@ void Foam::mortonOrder
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        uint64_t c[3] = {0, 0, 0};
-        for (direction k = 0; k < dim; ++k)
-        {
-            scalar s = (x[i][k] - lo[k])/span[k];
-            if (!(s >= 0)) s = 0;       // NaN too: the checks report it
-            if (!(s <= 1)) s = 1;
-            c[k] = uint64_t(s*2097151.0);
-        }
-        uint64_t key = 0;
-        for (int b = 20; b >= 0; --b)
-        {
-            for (direction k = 0; k < dim; ++k)
-            {
-                key = (key << 1) | ((c[k] >> b) & 1);
-            }
-        }
+        const uint64_t key = mortonKey(x[i], lo, span, dim);
         keys[i] = std::make_pair(key, i);
     }
 

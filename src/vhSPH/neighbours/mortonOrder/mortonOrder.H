@@ -24,11 +24,42 @@ SourceFiles
 
 #include "pointField.H"
 #include "labelList.H"
+#include <cstdint>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
+
+//- The Morton key of a point in the box [lo, lo + span]: 21 bits per
+//- direction of motion, interleaved (outside the box or not finite: clamped)
+inline uint64_t mortonKey
+(
+    const point& x,
+    const point& lo,
+    const vector& span,
+    const label dim
+)
+{
+    uint64_t c[3] = {0, 0, 0};
+    for (direction k = 0; k < dim; ++k)
+    {
+        scalar s = (x[k] - lo[k])/span[k];
+        if (!(s >= 0)) s = 0;       // NaN too: the checks report it
+        if (!(s <= 1)) s = 1;
+        c[k] = uint64_t(s*2097151.0);
+    }
+    uint64_t key = 0;
+    for (int b = 20; b >= 0; --b)
+    {
+        for (direction k = 0; k < dim; ++k)
+        {
+            key = (key << 1) | ((c[k] >> b) & 1);
+        }
+    }
+    return key;
+}
+
 
 //- Point index at each place along the curve (order.size() == x.size())
 void mortonOrder

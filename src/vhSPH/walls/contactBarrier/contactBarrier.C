@@ -55,7 +55,7 @@ Foam::scalar Foam::contactBarrier::addAcceleration
         return 0;
     }
     scalar energy = 0;
-    const label n = cloud.size();
+    const label n = contacts.offsets.size() - 1;   // the local particles
     for (label i = 0; i < n; ++i)
     {
         const label first = contacts.offsets[i];
@@ -103,7 +103,7 @@ Foam::scalar Foam::contactBarrier::timeScale
     {
         return dt;
     }
-    const label n = cloud.size();
+    const label n = contacts.offsets.size() - 1;   // the local particles
     for (label i = 0; i < n; ++i)
     {
         for (label c = contacts.offsets[i]; c < contacts.offsets[i + 1]; ++c)
