@@ -20,7 +20,10 @@ Description
 
     Reads constant/sphProperties, constant/g, constant/sphWalls and
     <startTime>/lagrangian/<cloudName>/; writes time directories that
-    foamToVTK, paraFoam, decomposePar and reconstructPar read.
+    foamToVTK, paraFoam, decomposePar and reconstructPar read.  Runs in
+    parallel as any OpenFOAM solver (decomposePar, mpirun -np N vhSPHFoam
+    -parallel, reconstructPar): each rank computes particles of a balanced
+    share of the domain, and writes those in its part of the mesh.
 
 \*---------------------------------------------------------------------------*/
 
@@ -32,6 +35,7 @@ Description
 #include "fvMesh.H"
 #include "columnFvMesh.H"
 #include "sphCase.H"
+#include "HashTable.H"
 #include <new>
 
 using namespace Foam;
@@ -45,10 +49,9 @@ int main(int argc, char *argv[])
         "Variable-h Hamiltonian SPH (Bonet and Rodriguez-Paz 2005)"
         " on the particle cloud of constant/sphProperties"
     );
-    argList::noParallel();
-
     #include "setRootCase.H"
     #include "checkControlDict.H"
+    #include "checkProcessorTimes.H"
     #include "createTime.H"
     #include "createMesh.H"
     try

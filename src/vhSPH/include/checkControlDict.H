@@ -14,7 +14,8 @@ Description
 {
     const Foam::fileName controlDictFile
     (
-        args.path()/Foam::word("system")/Foam::word("controlDict")
+        args.rootPath()/args.globalCaseName()/Foam::word("system")
+       /Foam::word("controlDict")
     );
     if (Foam::isFile(controlDictFile))
     {

@@ -94,8 +94,23 @@ def block_cell_centres(case_path):
 
 
 def read_positions(path):
-    with open(path) as f:
-        text = _body(f.read())
+    """The positions of a Cloud file "positions": ASCII lines "(x y z) celli",
+    or binary (as reconstructPar writes it with writeFormat binary): per
+    particle "(" 3 doubles and a 32-bit cell ")"."""
+    with open(path, "rb") as f:
+        raw = f.read()
+    head_end = raw.find(b"}", raw.find(b"FoamFile"))
+    if re.search(rb"format\s+binary", raw[:head_end]):
+        m = re.compile(rb"(\d+)\s*\(").search(raw, head_end)
+        n = int(m.group(1))
+        pos = m.end()
+        xyz = np.empty((n, 3))
+        for k in range(n):
+            pos = raw.index(b"(", pos) + 1
+            xyz[k] = np.frombuffer(raw, dtype="<f8", count=3, offset=pos)
+            pos += 28 + 1
+        return xyz
+    text = _body(raw.decode("latin-1"))
     m = re.search(r"(\d+)\s*\(", text)
     n = int(m.group(1))
     inner = text[m.end():text.rfind(")")]

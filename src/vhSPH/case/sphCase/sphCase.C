@@ -7,6 +7,8 @@
 #include "sphCase.H"
 #include "OSspecific.H"
 #include "sigFpe.H"
+#include "PstreamBuffers.H"
+#include "PstreamReduceOps.H"
 #include <chrono>
 #include <cstdio>
 
@@ -101,22 +103,35 @@ void Foam::sphCase::start()
         model.eos().isShallowWater() ? model.eos().referenceDensity() : 0;
 
     const sphCloudIO::contents in = io_.read(timeName, cloud, depthToDensity);
+    const label nTotal = returnReduce(in.size, sumOp<label>());
 
     Info<< "Reading cloud " << input_.cloudName() << " at time " << timeName
-        << ": " << in.size << " particles" << nl;
+        << ": " << nTotal << " particles";
+    if (Pstream::parRun())
+    {
+        Info<< " on " << Pstream::nProcs() << " processors";
+    }
+    Info<< nl;
 
     sphRunChecks::checkInitialCloud
     (
         model, cells_.findCells(cloud.position),
-        io_.cloudDir(runTime_.timeName()), mesh_.bounds()
+        io_.cloudDir(runTime_.timeName()), mesh_.bounds(), nTotal
     );
     sphRunChecks::checkMemory(model, in.size);
 
     dictionary stateDict;
-    if (in.restartable && io_.readState(timeName, stateDict))
+    const bool haveState =
+        returnReduce(io_.readState(timeName, stateDict), andOp<bool>());
+    if (returnReduce(in.restartable, andOp<bool>()) && haveState)
     {
-        // Continue exactly: the written state, nothing re-solved
+        // Continue exactly: the written state, nothing re-solved, the
+        // particles on the ranks that computed them
         const sphRunState state(sphRunState::read(stateDict));
+        model.distribute
+        (
+            !model.partition().setCuts(state.cutDirections, state.cutValues)
+        );
         timeControls_.restart(state.deltaT, state.referenceDeltaT);
         checks_.setWallCrossings(state.wallCrossings);
         runTime_.setTime(state.time, state.timeIndex);
@@ -138,13 +153,15 @@ void Foam::sphCase::start()
     }
     else
     {
+        model.distribute(true);
+
         Info<< "Initial density solution" << endl;
         model.initialise();
         initialEnergy_ = model.computeTotals().energy();
 
         const sphModel::stepStatistics& st = model.statistics();
         Info<< "    iterations mean " << st.meanIterations
-            << " max " << st.density.maxIterations
+            << " max " << returnReduce(st.density.maxIterations, maxOp<label>())
             << ", neighbours min " << st.minNeighbours
             << " mean " << st.meanNeighbours
             << " max " << st.maxNeighbours << nl << endl;
@@ -156,7 +173,8 @@ void Foam::sphCase::start()
 
     Info<< "Memory: " << model.bytesPerParticle() << " bytes per particle, "
         << model.bytesPerParticle()*cloud.size()/1048576.0 << " MiB for "
-        << cloud.size() << " particles" << nl << endl;
+        << cloud.size() << " particles"
+        << (Pstream::parRun() ? " (on the master)" : "") << nl << endl;
 
     printTotals();
 }
@@ -173,41 +191,121 @@ Foam::sphRunState Foam::sphCase::runState() const
     state.dissipationRate = model_->dissipationRate();
     state.initialEnergy = initialEnergy_;
     state.wallCrossings = checks_.wallCrossings();
-    state.nParticles = model_->cloud().size();
+    state.nParticles = returnReduce(model_->cloud().nLocal(), sumOp<label>());
+    if (Pstream::parRun())
+    {
+        state.cutDirections = model_->partition().cutDirections();
+        state.cutValues = model_->partition().cutValues();
+    }
     return state;
 }
 
 
 void Foam::sphCase::writeTime()
 {
-    writer_.write(*model_, cells_.findCells(model_->cloud().position), runState());
-}
-
-
-void Foam::sphCase::act(const sphRunChecks::fault& f)
-{
-    if (f.what == sphRunChecks::action::warn)
+    const sphCloud& cloud = model_->cloud();
+    if (!Pstream::parRun())
     {
-        WarningInFunction << f.message.c_str() << endl;
+        writer_.write(*model_, cloud, cells_.findCells(cloud.position), runState());
         return;
     }
 
-    writeLastGoodState();
+    // A processor directory holds the particles in its part of the mesh:
+    // each particle to the processor whose cells hold it (one that none
+    // holds stays, and is written with a warning)
+    const label nProcs = Pstream::nProcs();
+    const label me = Pstream::myProcNo();
+    const labelList procs(cells_.findProcessors(cloud.position));
+    List<DynamicList<label>> send(nProcs);
+    DynamicList<label> keep;
+    forAll(procs, i)
+    {
+        const label r = procs[i] < 0 ? me : procs[i];
+        if (r == me)
+        {
+            keep.append(i);
+        }
+        else
+        {
+            send[r].append(i);
+        }
+    }
+    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+    forAll(send, r)
+    {
+        if (send[r].size())
+        {
+            UOPstream os(r, pBufs);
+            cloud.pack(os, send[r], sphCloud::written);
+        }
+    }
+    labelList recvSizes;
+    pBufs.finishedSends(recvSizes);
+    sphCloud out(cloud);
+    out.subset(keep);
+    forAll(recvSizes, r)
+    {
+        if (recvSizes[r])
+        {
+            UIPstream is(r, pBufs);
+            out.append(is, sphCloud::written);
+        }
+    }
+    writer_.write(*model_, out, cells_.findCells(out.position), runState());
+}
 
-    FatalErrorInFunction
-        << f.message.c_str() << nl
-        << "    (the check can be made a warning in the 'checks' dictionary"
-        << " of constant/sphProperties)" << nl
-        << exit(FatalError);
+
+Foam::string Foam::sphCase::firstMessage(const string& local, const bool has)
+{
+    if (!Pstream::parRun())
+    {
+        return local;
+    }
+    List<string> messages(Pstream::nProcs());
+    messages[Pstream::myProcNo()] = has ? local : string();
+    Pstream::gatherList(messages);
+    Pstream::scatterList(messages);
+    for (const string& m : messages)
+    {
+        if (m.size())
+        {
+            return m;
+        }
+    }
+    return string();
 }
 
 
 void Foam::sphCase::act(const UList<sphRunChecks::fault>& faults)
 {
+    // Warnings where they are found; the first fatal fault (of the lowest
+    // rank that has one) stops every rank, after the last good state is
+    // written
+    const sphRunChecks::fault* fatal = nullptr;
     for (const sphRunChecks::fault& f : faults)
     {
-        act(f);
+        if (f.what == sphRunChecks::action::warn)
+        {
+            WarningInFunction << f.message.c_str() << endl;
+        }
+        else if (!fatal)
+        {
+            fatal = &f;
+        }
     }
+    if (!returnReduce(fatal != nullptr, orOp<bool>()))
+    {
+        return;
+    }
+    const string message(firstMessage(fatal ? fatal->message : string(), fatal));
+
+    writeLastGoodState();
+
+    FatalErrorInFunction
+        << message.c_str() << nl
+        << "    (the check can be made a warning in the 'checks' dictionary"
+        << " of constant/sphProperties)" << nl
+        << exit(FatalError);
 }
 
 
@@ -289,6 +387,10 @@ void Foam::sphCase::setDeltaT()
 
 void Foam::sphCase::evolve()
 {
+    // A parallel run: every rank about as many particles, each on the rank
+    // that computes it (nothing in serial)
+    model_->distribute(false);
+
     if (checks_.needsLastGoodState())
     {
         // The state before the step, as a fault would write it
@@ -304,11 +406,22 @@ void Foam::sphCase::evolve()
 
     if (!model_->step(runTime_.deltaTValue()))
     {
-        const sphRunChecks::fault f =
-            checks_.leftDomain(*model_, mesh_.bounds(), runTime_.timeName());
-        act(f);
+        // A particle left the domain (on some rank)
+        DynamicList<sphRunChecks::fault> faults;
+        if (model_->statistics().outside >= 0)
+        {
+            faults.append
+            (
+                checks_.leftDomain(*model_, mesh_.bounds(), runTime_.timeName())
+            );
+        }
+        act(faults);
+        const string message
+        (
+            firstMessage(faults.size() ? faults[0].message : string(), faults.size())
+        );
         FatalErrorInFunction
-            << f.message.c_str() << nl << "    A particle outside the"
+            << message.c_str() << nl << "    A particle outside the"
             << " mesh or not finite cannot be written; the run cannot"
             << " go on" << nl << exit(FatalError);
     }
@@ -335,8 +448,12 @@ void Foam::sphCase::write()
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         printTotals();
 
-        // Where the time went since the last write
+        // Where the time went since the last write, and on which rank
         model_->writeTimes(Info, output);
+        if (Pstream::parRun())
+        {
+            model_->writeProcessors(Info);
+        }
         model_->times().reset();
     }
 }

@@ -99,9 +99,12 @@ class sphCase
         //- Write the time directory of the current time
         void writeTime();
 
-        //- Warn, or write the last good state and stop
-        void act(const sphRunChecks::fault& f);
+        //- Warn, or write the last good state and stop (every rank, when
+        //- one has a fatal fault)
         void act(const UList<sphRunChecks::fault>& faults);
+
+        //- The message of the lowest rank that has one (collective)
+        static string firstMessage(const string& local, const bool has);
 
         //- Write the state before the step that failed (or say that it is
         //- the start, already written)

@@ -37,7 +37,8 @@ Foam::vector readGravity(const Foam::fvMesh& mesh)
 {
     using namespace Foam;
     IOobject io(constantIO(mesh, "g", IOobject::MUST_READ));
-    if (!isFile(io.objectPath()))
+    // (a global object: in parallel it is the case's, not the processor's)
+    if (!io.typeHeaderOk<uniformDimensionedVectorField>(true))
     {
         return Zero;
     }

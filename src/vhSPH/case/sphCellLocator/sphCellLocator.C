@@ -6,18 +6,16 @@
 
 #include "sphCellLocator.H"
 #include "Random.H"
+#include "PstreamBuffers.H"
+#include "UIndirectList.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::labelList Foam::sphCellLocator::findCells(const vectorField& x) const
+const Foam::indexedOctree<Foam::treeDataCell>&
+Foam::sphCellLocator::tree() const
 {
-    const label n = x.size();
-    labelList cells(n, -1);
-    const boundBox& bb = mesh_.bounds();
-
-    // A tree of the cells once, then the look-ups in parallel; face planes
-    // are exact for the convex cells of a background mesh and much cheaper
-    // than the tet decomposition
+    // A tree of the cells once; face planes are exact for the convex cells
+    // of a background mesh and much cheaper than the tet decomposition
     if (!cellTree_.valid())
     {
         treeBoundBox overallBb(mesh_.points());
@@ -34,7 +32,17 @@ Foam::labelList Foam::sphCellLocator::findCells(const vectorField& x) const
             )
         );
     }
-    const indexedOctree<treeDataCell>& tree = *cellTree_;
+    return *cellTree_;
+}
+
+
+Foam::labelList Foam::sphCellLocator::findCells(const vectorField& x) const
+{
+    const label n = x.size();
+    labelList cells(n, -1);
+    const boundBox& bb = mesh_.bounds();
+
+    const indexedOctree<treeDataCell>& tree = this->tree();
     // the demand-driven addressing of findCellOnFace, made before the threads
     mesh_.cells();
     mesh_.cellCells();
@@ -103,3 +111,121 @@ Foam::label Foam::sphCellLocator::findCellOnFace(const point& p) const
 
 
 // ************************************************************************* //
+
+
+Foam::label Foam::sphCellLocator::holds(const point& p) const
+{
+    if (!localBox_.valid())
+    {
+        localBox_ = boundBox(mesh_.points(), false);
+        localBox_.inflate(1e-9);
+    }
+    if (!localBox_.contains(p))
+    {
+        return 0;
+    }
+    if (tree().findInside(p) >= 0)
+    {
+        return 2;
+    }
+    return findCellOnFace(p) >= 0 ? 1 : 0;
+}
+
+
+Foam::labelList Foam::sphCellLocator::findProcessors(const vectorField& x) const
+{
+    const label nProcs = Pstream::nProcs();
+    const label me = Pstream::myProcNo();
+    const label n = x.size();
+
+    if (processorBoxes_.empty())
+    {
+        processorBoxes_.setSize(nProcs);
+        processorBoxes_[me] = boundBox(mesh_.points(), false);
+        Pstream::gatherList(processorBoxes_);
+        Pstream::scatterList(processorBoxes_);
+    }
+    const scalar tolerance = 1e-9*mag(mesh_.bounds().span());
+
+    // This processor's answer for each point, and the questions to others
+    labelList best(n, -1);
+    labelList bestCode(n, Zero);
+    List<DynamicList<label>> asked(nProcs);
+    forAll(x, i)
+    {
+        const label code = holds(x[i]);
+        if (code)
+        {
+            best[i] = me;
+            bestCode[i] = code;
+        }
+        if (code == 2)
+        {
+            continue;           // inside one of this part's cells
+        }
+        for (label r = 0; r < nProcs; ++r)
+        {
+            if (r != me)
+            {
+                boundBox b(processorBoxes_[r]);
+                b.inflate(tolerance/max(mag(b.span()), VSMALL));
+                if (b.valid() && b.contains(x[i]))
+                {
+                    asked[r].append(i);
+                }
+            }
+        }
+    }
+
+    // The questions, and the answers
+    PstreamBuffers queries(Pstream::commsTypes::nonBlocking);
+    forAll(asked, r)
+    {
+        if (asked[r].size())
+        {
+            UOPstream os(r, queries);
+            os << pointField(UIndirectList<point>(x, asked[r]));
+        }
+    }
+    labelList recvSizes;
+    queries.finishedSends(recvSizes);
+    PstreamBuffers answers(Pstream::commsTypes::nonBlocking);
+    for (label r = 0; r < nProcs; ++r)
+    {
+        if (recvSizes[r])
+        {
+            UIPstream is(r, queries);
+            const pointField p(is);
+            labelList codes(p.size());
+            forAll(p, k)
+            {
+                codes[k] = holds(p[k]);
+            }
+            UOPstream os(r, answers);
+            os << codes;
+        }
+    }
+    answers.finishedSends(recvSizes);
+    for (label r = 0; r < nProcs; ++r)
+    {
+        if (recvSizes[r])
+        {
+            UIPstream is(r, answers);
+            const labelList codes(is);
+            forAll(codes, k)
+            {
+                const label i = asked[r][k];
+                if
+                (
+                    codes[k] > bestCode[i]
+                 || (codes[k] && codes[k] == bestCode[i] && r < best[i])
+                )
+                {
+                    best[i] = r;
+                    bestCode[i] = codes[k];
+                }
+            }
+        }
+    }
+    return best;
+}

@@ -78,13 +78,14 @@ void Foam::sphRunChecks::checkInitialCloud
     const sphModel& model,
     const labelList& cells,
     const fileName& dir,
-    const boundBox& meshBounds
+    const boundBox& meshBounds,
+    const label nTotal
 )
 {
     const sphCloud& cloud = model.cloud();
     const label n = cloud.size();
 
-    if (n == 0)
+    if (nTotal == 0)
     {
         FatalErrorInFunction
             << "The cloud " << dir << " has no particles" << nl

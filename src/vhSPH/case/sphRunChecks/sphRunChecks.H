@@ -113,15 +113,17 @@ public:
 
         // Before the run
 
-            //- The initial cloud of directory dir: masses and densities
-            //- positive, every particle inside the mesh (cells >= 0) and
-            //- none behind a wall.  FatalError naming the file or wall
+            //- The initial cloud of directory dir (nTotal particles on all
+            //- processors): masses and densities positive, every particle
+            //- inside the mesh (cells >= 0) and none behind a wall.
+            //- FatalError naming the file or wall
             static void checkInitialCloud
             (
                 const sphModel& model,
                 const labelList& cells,
                 const fileName& dir,
-                const boundBox& meshBounds
+                const boundBox& meshBounds,
+                const label nTotal
             );
 
             //- The memory n particles need against what there is; fatal

@@ -105,7 +105,11 @@ bool Foam::functionObjects::sphProbes::write()
         return false;
     }
     const sphModel& model = objPtr->model();
-    const sphPointInterpolation values(model, probes_);
+    const sphPointInterpolation values(model, probes_);     // collective
+    if (!Pstream::master())
+    {
+        return true;
+    }
 
     // Files, opened on first use
     for (const word& f : fields_)

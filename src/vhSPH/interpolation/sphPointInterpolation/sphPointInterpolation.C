@@ -7,6 +7,8 @@
 #include "sphPointInterpolation.H"
 #include "sphModel.H"
 #include "neighbourSearch.H"
+#include "sphHalo.H"
+#include "SubField.H"
 
 // * * * * * * * * * * * * * * * Static Data  * * * * * * * * * * * * * * * //
 
@@ -24,7 +26,35 @@ Foam::sphPointInterpolation::sphPointInterpolation
     const pointField& points
 )
 {
-    const sphCloud& cloud = model.cloud();
+    // In parallel, the particles of other ranks within reach of the points
+    // join this rank's (a copy of the cloud with them as its halo)
+    autoPtr<sphCloud> withHalo;
+    if (Pstream::parRun())
+    {
+        const sphCloud& local = model.cloud();
+        withHalo.reset(new sphCloud(local));
+        sphCloud& c = *withHalo;
+        const scalarField radius
+        (
+            kernelShapes::supportRadius*SubField<scalar>(c.smoothingLength, c.nLocal())
+        );
+        const SubField<vector> x(c.position, c.nLocal());
+        sphGhosts ghosts;
+        DynamicList<label> ghostIds;
+        model.walls().buildGhosts
+        (
+            x, radius, SubList<label>(c.id, c.nLocal()), ghosts, ghostIds
+        );
+        sphHalo halo;
+        halo.build
+        (
+            x, radius, model.search().images(), ghosts.position,
+            ghosts.parent, model.dim(), boundBox(points, false), 0
+        );
+        halo.exchange(c, sphCloud::haloSearch | sphCloud::haloForces, true);
+        model.eos().correct(c.density, c.pressure, c.soundSpeed, c.internalEnergy);
+    }
+    const sphCloud& cloud = withHalo.valid() ? *withHalo : model.cloud();
     const label nP = cloud.size();
     const label nX = points.size();
 
@@ -61,6 +91,7 @@ Foam::sphPointInterpolation::sphPointInterpolation
         ids[nP + nG + k] = idBase + k;
     }
     neighbourSearch search(model.dim(), model.periodic(), model.walls().mirrors());
+    search.setKeyBox(model.domain());
     search.build(x, radius, ids, nP + nG);     // lists for the points only
 
     model.interactions().interpolate

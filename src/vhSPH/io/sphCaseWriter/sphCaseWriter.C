@@ -28,11 +28,11 @@ Foam::sphCaseWriter::sphCaseWriter
 void Foam::sphCaseWriter::write
 (
     const sphModel& model,
+    const sphCloud& cloud,
     const labelUList& cells,
     const sphRunState& state
 )
 {
-    const sphCloud& cloud = model.cloud();
     const word timeName(runTime_.timeName());
 
     forAll(cells, i)

@@ -68,11 +68,14 @@ public:
 
     // Member Functions
 
-        //- Write the current time: the model's cloud, with the cell of each
-        //- particle, and the state of the run
+        //- Write the current time: the particles of the cloud (the model's,
+        //- or in parallel those in this processor's part of the mesh), with
+        //- the cell of each, the state of the run and the model's fields on
+        //- the mesh
         void write
         (
             const sphModel& model,
+            const sphCloud& cloud,
             const labelUList& cells,
             const sphRunState& state
         );

@@ -11,6 +11,7 @@
 #include "OFstream.H"
 #include "OSspecific.H"
 #include "Time.H"
+#include "passiveParticle.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -130,11 +131,28 @@ Foam::sphCloudIO::contents Foam::sphCloudIO::read
 {
     contents result;
 
+    // The tet decomposition that decomposePar's barycentric coordinates
+    // refer to is made collectively: by every processor, whether its part
+    // holds particles or not
+    if (Pstream::parRun())
+    {
+        (void)mesh_.tetBasePtIs();
+    }
+
     const fileName dir(cloudDir(timeName));
     const fileName posFile(dir/"positions");
 
-    if (!isDir(dir) || !isFile(posFile))
+    if (!isDir(dir) || (!isFile(posFile) && !isFile(dir/"coordinates")))
     {
+        if (Pstream::parRun())
+        {
+            // A processor whose part of the mesh holds no particle
+            // (decomposePar writes no cloud there): the case checks that
+            // some processor has one
+            cloud.setSize(0);
+            result.restartable = true;
+            return result;
+        }
         FatalErrorInFunction
             << "No cloud '" << cloudName_ << "' at time " << timeName
             << ": " << posFile << " is missing." << nl
@@ -144,86 +162,14 @@ Foam::sphCloudIO::contents Foam::sphCloudIO::read
             << exit(FatalError);
     }
 
-    // positions: Cloud<passiveParticle>, entries "(x y z) celli"
     vectorField x;
+    if (isFile(posFile))
     {
-        IFstream is(posFile);
-        IOobject io
-        (
-            "positions", timeName, fileName("lagrangian")/cloudName_, mesh_,
-            IOobject::NO_READ, IOobject::NO_WRITE, false
-        );
-        if (!is.good() || !io.readHeader(is))
-        {
-            FatalIOErrorInFunction(is)
-                << "Cannot read the FoamFile header of " << posFile << nl
-                << exit(FatalIOError);
-        }
-        if (is.format() != IOstream::ASCII)
-        {
-            FatalIOErrorInFunction(is)
-                << posFile << " is binary; vhSPHFoam reads and writes ASCII"
-                << " positions (lines '(x y z) celli')" << nl
-                << exit(FatalIOError);
-        }
-
-        token firstToken(is);
-        if (!firstToken.isLabel())
-        {
-            FatalIOErrorInFunction(is)
-                << posFile << ": expected the number of particles, found "
-                << firstToken.info() << nl << exit(FatalIOError);
-        }
-        const label n = firstToken.labelToken();
-        if (n < 0)
-        {
-            FatalIOErrorInFunction(is)
-                << posFile << ": negative number of particles " << n << nl
-                << exit(FatalIOError);
-        }
-        x.setSize(n);
-        label i = 0;
-        const bool prev = FatalIOError.throwExceptions(true);
-        const bool prevFatal = FatalError.throwExceptions(true);
-        try
-        {
-            is.readBegin("positions");
-            for (; i < n; ++i)
-            {
-                point p;
-                label celli;
-                is >> p >> celli;
-                if (!is.good() || !isFiniteValue(p))
-                {
-                    break;
-                }
-                x[i] = p;
-            }
-            if (i == n)
-            {
-                is.readEnd("positions");
-            }
-        }
-        catch (const Foam::error& err)
-        {
-            if (i == n) i = n + 1;  // the list did not end
-        }
-        FatalIOError.throwExceptions(prev);
-        FatalError.throwExceptions(prevFatal);
-        if (i < n)
-        {
-            FatalErrorInFunction
-                << posFile << ": cannot read particle " << i << " of " << n
-                << " (the file is cut short or malformed, or a value is not a"
-                << " number)" << nl << exit(FatalError);
-        }
-        if (i > n || is.bad())
-        {
-            FatalErrorInFunction
-                << posFile << ": the list of " << n << " particles does not"
-                << " end with ')' after them (more particles than its count?)"
-                << nl << exit(FatalError);
-        }
+        readPositions(posFile, timeName, x);
+    }
+    else
+    {
+        readCoordinates(dir/"coordinates", timeName, x);
     }
 
     const label n = x.size();
@@ -288,6 +234,143 @@ Foam::sphCloudIO::contents Foam::sphCloudIO::read
     }
 
     return result;
+}
+
+
+void Foam::sphCloudIO::readPositions
+(
+    const fileName& posFile,
+    const word& timeName,
+    vectorField& x
+) const
+{
+    // positions: Cloud<passiveParticle>, entries "(x y z) celli"
+    IFstream is(posFile);
+    IOobject io
+    (
+        "positions", timeName, fileName("lagrangian")/cloudName_, mesh_,
+        IOobject::NO_READ, IOobject::NO_WRITE, false
+    );
+    if (!is.good() || !io.readHeader(is))
+    {
+        FatalIOErrorInFunction(is)
+            << "Cannot read the FoamFile header of " << posFile << nl
+            << exit(FatalIOError);
+    }
+    if (is.format() != IOstream::ASCII)
+    {
+        FatalIOErrorInFunction(is)
+            << posFile << " is binary; vhSPHFoam reads and writes ASCII"
+            << " positions (lines '(x y z) celli')" << nl
+            << exit(FatalIOError);
+    }
+
+    token firstToken(is);
+    if (!firstToken.isLabel())
+    {
+        FatalIOErrorInFunction(is)
+            << posFile << ": expected the number of particles, found "
+            << firstToken.info() << nl << exit(FatalIOError);
+    }
+    const label n = firstToken.labelToken();
+    if (n < 0)
+    {
+        FatalIOErrorInFunction(is)
+            << posFile << ": negative number of particles " << n << nl
+            << exit(FatalIOError);
+    }
+    x.setSize(n);
+    label i = 0;
+    const bool prev = FatalIOError.throwExceptions(true);
+    const bool prevFatal = FatalError.throwExceptions(true);
+    try
+    {
+        is.readBegin("positions");
+        for (; i < n; ++i)
+        {
+            point p;
+            label celli;
+            is >> p >> celli;
+            if (!is.good() || !isFiniteValue(p))
+            {
+                break;
+            }
+            x[i] = p;
+        }
+        if (i == n)
+        {
+            is.readEnd("positions");
+        }
+    }
+    catch (const Foam::error& err)
+    {
+        if (i == n) i = n + 1;  // the list did not end
+    }
+    FatalIOError.throwExceptions(prev);
+    FatalError.throwExceptions(prevFatal);
+    if (i < n)
+    {
+        FatalErrorInFunction
+            << posFile << ": cannot read particle " << i << " of " << n
+            << " (the file is cut short or malformed, or a value is not a"
+            << " number)" << nl << exit(FatalError);
+    }
+    if (i > n || is.bad())
+    {
+        FatalErrorInFunction
+            << posFile << ": the list of " << n << " particles does not"
+            << " end with ')' after them (more particles than its count?)"
+            << nl << exit(FatalError);
+    }
+}
+
+
+void Foam::sphCloudIO::readCoordinates
+(
+    const fileName& file,
+    const word& timeName,
+    vectorField& x
+) const
+{
+    // coordinates: Cloud<passiveParticle>, entries "(a b c d) celli
+    // tetFacei tetPti" (barycentric in a tet of the mesh), as decomposePar
+    // writes them; read as OpenFOAM's particles read them, ASCII or binary
+    IFstream is(file);
+    IOobject io
+    (
+        "coordinates", timeName, fileName("lagrangian")/cloudName_, mesh_,
+        IOobject::NO_READ, IOobject::NO_WRITE, false
+    );
+    if (!is.good() || !io.readHeader(is))
+    {
+        FatalIOErrorInFunction(is)
+            << "Cannot read the FoamFile header of " << file << nl
+            << exit(FatalIOError);
+    }
+    const bool prev = FatalIOError.throwExceptions(true);
+    const bool prevFatal = FatalError.throwExceptions(true);
+    try
+    {
+        const label n = readLabel(is);
+        x.setSize(n);
+        is.readBeginList("coordinates");
+        for (label i = 0; i < n; ++i)
+        {
+            const passiveParticle p(mesh_, is, false, true);
+            x[i] = p.position();
+        }
+        is.readEndList("coordinates");
+    }
+    catch (const Foam::error& err)
+    {
+        FatalIOError.throwExceptions(prev);
+        FatalError.throwExceptions(prevFatal);
+        FatalErrorInFunction
+            << "Cannot read the particle coordinates " << file << ":" << nl
+            << "    " << err.message().c_str() << nl << exit(FatalError);
+    }
+    FatalIOError.throwExceptions(prev);
+    FatalError.throwExceptions(prevFatal);
 }
 
 

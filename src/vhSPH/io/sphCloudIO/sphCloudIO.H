@@ -13,6 +13,9 @@ Description
 
         <time>/lagrangian/<cloud>/positions     Cloud<passiveParticle>, ASCII,
                                                 lines "(x y z) celli", 17 digits
+                                                (read also: coordinates, the
+                                                barycentric positions that
+                                                decomposePar writes)
         <time>/lagrangian/<cloud>/<field>       IOField (scalarField,
                                                 vectorField, labelField)
         <time>/uniform/lagrangian/<cloud>/cloudProperties  geometry positions;
@@ -73,6 +76,22 @@ class sphCloudIO
         //- Fail with a message naming the file if the stream went bad
         void checkStream(const OFstream& os) const;
 
+        //- Read the positions file (ASCII, this solver's)
+        void readPositions
+        (
+            const fileName& file,
+            const word& timeName,
+            vectorField& x
+        ) const;
+
+        //- Read the coordinates file (barycentric, decomposePar's)
+        void readCoordinates
+        (
+            const fileName& file,
+            const word& timeName,
+            vectorField& x
+        ) const;
+
 
 public:
 
@@ -102,7 +121,8 @@ public:
 
         //- Read positions (and the fields named) at timeName.  Missing
         //- required fields, mismatched sizes, bad files: FatalIOError naming
-        //- the file.  depthToDensity: multiply a 'depth' field by it when
+        //- the file.  In parallel a processor without the cloud has no
+        //- particles.  depthToDensity: multiply a 'depth' field by it when
         //- there is no 'rho' (shallow water; 0 to forbid).
         contents read
         (

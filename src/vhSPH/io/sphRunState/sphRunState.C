@@ -20,6 +20,11 @@ Foam::dictionary Foam::sphRunState::dict() const
     d.add("initialEnergy", initialEnergy);
     d.add("wallCrossings", wallCrossings);
     d.add("nParticles", nParticles);
+    if (cutValues.size())
+    {
+        d.add("cutDirections", cutDirections);
+        d.add("cutValues", cutValues);
+    }
     return d;
 }
 
@@ -36,6 +41,8 @@ Foam::sphRunState Foam::sphRunState::read(const dictionary& d)
     s.initialEnergy = d.getOrDefault<scalar>("initialEnergy", 0);
     s.wallCrossings = d.getOrDefault<label>("wallCrossings", 0);
     s.nParticles = d.getOrDefault<label>("nParticles", -1);
+    d.readIfPresent("cutDirections", s.cutDirections);
+    d.readIfPresent("cutValues", s.cutValues);
     return s;
 }
 

@@ -10,7 +10,8 @@ Description
     What an exact restart needs beyond the particle fields, written as
     <time>/uniform/vhSPHState: the exact time and step index, the last step
     and the reference step, the energy dissipated and its last rate, the
-    initial energy (for the energy budget) and the wall crossings so far.
+    initial energy (for the energy budget), the wall crossings so far and,
+    in parallel, the cuts of the ranks' regions.
 
 SourceFiles
     sphRunState.C
@@ -21,6 +22,8 @@ SourceFiles
 #define vhSPH_sphRunState_H
 
 #include "dictionary.H"
+#include "labelList.H"
+#include "scalarList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -42,6 +45,11 @@ struct sphRunState
     scalar initialEnergy = 0;
     label wallCrossings = 0;
     label nParticles = 0;
+
+    //- A parallel run: the cuts of the ranks' regions (sphPartition), so
+    //- that a restart on as many ranks computes as the run did
+    labelList cutDirections;
+    scalarList cutValues;
 
     //- As a dictionary (the file's contents)
     dictionary dict() const;

@@ -94,7 +94,7 @@ Foam::sphModel::sphModel
     periodic_(periodicBox::read(dict, bounds, dim_)),
     cloud_(),
     parallel_(Pstream::parRun()),
-    partition_(bounds, dim_),
+    partition_(dim_),
     halo_(),
     fillHalo_(),
     maxImbalance_(1.1),
@@ -205,7 +205,7 @@ void Foam::sphModel::restart()
 void Foam::sphModel::setDomain(const boundBox& bb)
 {
     domain_ = bb;
-    partition_ = sphPartition(bb, dim_);
+    search_.setKeyBox(bb);
 }
 
 
@@ -370,6 +370,36 @@ void Foam::sphModel::writeTimes(Ostream& os, const scalar output) const
         << "; Newton-Raphson corrections per particle-step "
         << scalar(pt.iterations)/max(pt.particleSteps, label(1))
         << nl << endl;
+}
+
+
+void Foam::sphModel::writeProcessors(Ostream& os)
+{
+    const label nProcs = Pstream::nProcs();
+    const label me = Pstream::myProcNo();
+    const phaseTimes& pt = times_;
+    labelList particles(nProcs, Zero), halo(nProcs, Zero);
+    scalarList seconds(nProcs, Zero);
+    particles[me] = cloud_.nLocal();
+    halo[me] = halo_.size();
+    seconds[me] =
+        pt.steps
+      ? (pt.search + pt.density + pt.forces + pt.integration)/pt.steps
+      : 0;
+    Pstream::gatherList(particles);
+    Pstream::gatherList(halo);
+    Pstream::gatherList(seconds);
+    const label steps = max(pt.steps, label(1));
+    const scalar sent = returnReduce(halo_.nSent(), sumOp<label>());
+    const scalar bytes = returnReduce(halo_.bytesSent(), sumOp<scalar>());
+    halo_.resetCounters();
+
+    os  << "Processors: particles " << particles
+        << ", halo " << halo << ", s per step " << seconds << nl
+        << "    largest share over the mean " << stats_.imbalance
+        << ", rebalanced " << stats_.nRebalanced << " times"
+        << ", halo particles sent per step " << sent/steps
+        << " (" << bytes/steps << " bytes of fields)" << nl << endl;
 }
 
 

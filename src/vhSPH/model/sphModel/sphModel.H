@@ -335,7 +335,10 @@ public:
             void setLastDeltaT(const scalar dt) { lastDeltaT_ = dt; }
             void setStepIndex(const label i) { stepIndex_ = i; }
             void setReflectCrossings(const bool b) { reflectCrossings_ = b; }
+            //- The domain: a particle outside it stops the step; the box
+            //- of the search's Morton keys
             void setDomain(const boundBox& bb);
+            const boundBox& domain() const { return domain_; }
             const sphPartition& partition() const { return partition_; }
             sphPartition& partition() { return partition_; }
             sphHalo& halo() { return halo_; }
@@ -407,6 +410,11 @@ public:
             //- Where the time of the steps since the last reset went, with
             //- the seconds of output over them
             void writeTimes(Ostream& os, const scalar output) const;
+
+            //- A parallel run: every rank's particles, halo and seconds per
+            //- step since the last reset, the largest share over the mean,
+            //- particles migrated and halo data sent (collective)
+            void writeProcessors(Ostream& os);
 };
 
 

@@ -282,11 +282,15 @@ void Foam::sphModel::buildLists()
     );
 
     // Mirror ghosts of every particle: the search runs over the particles
-    // (and the halo) and their ghosts
+    // (and the halo) and their ghosts, whose ids follow the largest id of
+    // all ranks
+    label idBase = 0;
+    for (label i = 0; i < nL; ++i) idBase = max(idBase, cloud_.id[i] + 1);
+    reduce(idBase, maxOp<label>());
     DynamicList<label> ghostIds;
     walls_.buildGhosts
     (
-        cloud_.position, searchRadius_, cloud_.id, ghosts_, ghostIds
+        cloud_.position, searchRadius_, cloud_.id, ghosts_, ghostIds, idBase
     );
     if (ghosts_.empty())
     {
@@ -368,6 +372,7 @@ void Foam::sphModel::computeAccelerations(const vectorField& U)
             *interactions_, cloud_, search_, ghosts_, U, cloud_.acceleration,
             fillHalo_
         );
+    reduce(dissipationRate_, sumOp<scalar>());      // a total over the ranks
 
     barrier_.addAcceleration(cloud_, contacts_, cloud_.acceleration);
 

@@ -16,19 +16,28 @@ void Foam::mortonOrder
     const vectorField& x,
     const labelUList& ids,
     const label dim,
-    labelList& order
+    labelList& order,
+    const boundBox& keyBox
 )
 {
     const label n = x.size();
     order.setSize(n);
 
     point lo = point::uniform(GREAT), hi = point::uniform(-GREAT);
-    for (label i = 0; i < n; ++i)
+    if (keyBox.valid())
     {
-        if (isFiniteValue(x[i]))
+        lo = keyBox.min();
+        hi = keyBox.max();
+    }
+    else
+    {
+        for (label i = 0; i < n; ++i)
         {
-            lo = min(lo, x[i]);
-            hi = max(hi, x[i]);
+            if (isFiniteValue(x[i]))
+            {
+                lo = min(lo, x[i]);
+                hi = max(hi, x[i]);
+            }
         }
     }
     if (hi.x() < lo.x())

@@ -24,6 +24,7 @@ SourceFiles
 
 #include "pointField.H"
 #include "labelList.H"
+#include "boundBox.H"
 #include <cstdint>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -61,13 +62,16 @@ inline uint64_t mortonKey
 }
 
 
-//- Point index at each place along the curve (order.size() == x.size())
+//- Point index at each place along the curve (order.size() == x.size()),
+//- the keys in the box of the finite points, or in keyBox when it is
+//- valid (then a point's key does not depend on the other points)
 void mortonOrder
 (
     const vectorField& x,
     const labelUList& ids,
     const label dim,
-    labelList& order
+    labelList& order,
+    const boundBox& keyBox = boundBox()
 );
 
 } // End namespace Foam

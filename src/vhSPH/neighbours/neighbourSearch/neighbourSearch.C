@@ -69,6 +69,7 @@ Foam::neighbourSearch::neighbourSearch
     leafSize_(leafSize),
     periodic_(periodic),
     images_(),
+    keyBox_(),
     order_(),
     nodes_(),
     root_(0),
@@ -146,7 +147,7 @@ void Foam::neighbourSearch::buildTree
 {
     const label n = x.size();
 
-    mortonOrder(x, ids, dim_, order_);
+    mortonOrder(x, ids, dim_, order_, keyBox_);
 
     // Leaves: runs of leafSize along the curve; then each level pairs the
     // nodes of the one below, up to the root (a linear bounding-volume tree)

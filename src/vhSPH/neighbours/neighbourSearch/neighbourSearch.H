@@ -105,6 +105,9 @@ private:
         //- The images: 0 is the identity
         List<imageTransform> images_;
 
+        //- The box of the Morton keys (invalid: that of the points)
+        boundBox keyBox_;
+
         //- Particle index of each tree position
         labelList order_;
 
@@ -170,6 +173,14 @@ public:
             const labelUList& ids,
             const label firstListed = 0
         );
+
+        //- Make the Morton keys of the tree in this box (the domain), so
+        //- that the order of a particle's neighbours depends on them alone,
+        //- not on the other points of the search (a parallel run's halo)
+        void setKeyBox(const boundBox& bb)
+        {
+            keyBox_ = bb;
+        }
 
         //- Particle index at each tree position
         const labelList& order() const

@@ -8,6 +8,7 @@
 #include "Pstream.H"
 #include "PstreamBuffers.H"
 #include "SubList.H"
+#include "PstreamReduceOps.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -62,46 +63,88 @@ void Foam::sphHalo::build
     const label dim
 )
 {
+    // The boxes of runs of consecutive particles (the storage order is
+    // along a Morton curve): a rank whose particles lie in two places asks
+    // only for what is near them
+    const label n = x.size();
+    const label nBoxes = min(n, label(16));
+    List<boundBox> boxes(nBoxes);
+    scalarList reach(nBoxes, Zero);
+    for (label b = 0; b < nBoxes; ++b)
+    {
+        for (label i = (n*b)/nBoxes; i < (n*(b + 1))/nBoxes; ++i)
+        {
+            boxes[b].add(x[i]);
+            reach[b] = max(reach[b], radius[i]);
+        }
+    }
+    build(x, radius, images, ghostPosition, ghostParent, dim, boxes, reach);
+}
+
+
+void Foam::sphHalo::build
+(
+    const UList<point>& x,
+    const scalarField& radius,
+    const UList<imageTransform>& images,
+    const UList<point>& ghostPosition,
+    const labelUList& ghostParent,
+    const label dim,
+    const boundBox& targetBox,
+    const scalar targetRadius
+)
+{
+    build
+    (
+        x, radius, images, ghostPosition, ghostParent, dim,
+        List<boundBox>(1, targetBox), scalarList(1, targetRadius)
+    );
+}
+
+
+void Foam::sphHalo::build
+(
+    const UList<point>& x,
+    const scalarField& radius,
+    const UList<imageTransform>& images,
+    const UList<point>& ghostPosition,
+    const labelUList& ghostParent,
+    const label dim,
+    const UList<boundBox>& targetBoxes,
+    const scalarList& targetRadii
+)
+{
     const label nProcs = Pstream::nProcs();
     const label me = Pstream::myProcNo();
     const label n = x.size();
 
     // A mirror ghost of a circle is not an isometric image: a margin
-    const scalar safety = ghostPosition.size() ? 1.05 : 1.0;
+    const scalar safety = returnReduce(ghostPosition.size(), sumOp<label>()) ? 1.05 : 1.0;
 
-    // The boxes of every rank's particles (and their ghosts), and their
-    // largest list radius
-    List<boundBox> boxes(nProcs);
-    scalarList radii(nProcs, Zero);
-    {
-        boundBox bb;
-        for (const point& p : x) bb.add(p);
-        boxes[me] = bb;
-        radii[me] = n ? max(radius) : 0;
-    }
+    // The boxes every rank asks for, their reach, and their union
+    List<List<boundBox>> boxes(nProcs);
+    List<scalarList> radii(nProcs);
+    boxes[me] = targetBoxes;
+    radii[me] = targetRadii;
     Pstream::gatherList(boxes);
     Pstream::scatterList(boxes);
     Pstream::gatherList(radii);
     Pstream::scatterList(radii);
-
-    // The ranks (and images) that this rank's box can reach at all
-    DynamicList<label> candidates;
-    if (n)
+    List<boundBox> all(nProcs);
+    scalarList allRadius(nProcs, Zero);
+    forAll(boxes, r)
     {
-        for (label r = 0; r < nProcs; ++r)
+        forAll(boxes[r], b)
         {
-            if (r == me || !boxes[r].valid())
+            if (boxes[r][b].valid())
             {
-                continue;
+                all[r].add(boxes[r][b]);
+                allRadius[r] = max(allRadius[r], radii[r][b]);
             }
-            candidates.append(r);
         }
     }
 
-    forAll(sendMap_, r)
-    {
-        sendMap_[r].clear();
-    }
+    // Ghosts by parent
     labelList ghostStart(n + 1, Zero);
     for (const label p : ghostParent) ++ghostStart[p + 1];
     for (label i = 0; i < n; ++i) ghostStart[i + 1] += ghostStart[i];
@@ -111,28 +154,47 @@ void Foam::sphHalo::build
         forAll(ghostParent, g) ghostOf[fillAt[ghostParent[g]]++] = g;
     }
 
-    List<DynamicList<label>> send(nProcs);
-    for (const label r : candidates)
+    // Whether a point, through some image, lies within reach of rank r's
+    // boxes: first the union, then each box
+    auto near = [&](const point& p, const label r, const scalar Ri) -> bool
     {
-        const boundBox& B = boxes[r];
+        const scalar R = safety*max(allRadius[r], Ri);
+        if (boxDistanceSqr(p, all[r], dim) >= R*R)
+        {
+            return false;
+        }
+        forAll(boxes[r], b)
+        {
+            if (!boxes[r][b].valid()) continue;
+            const scalar Rb = safety*max(radii[r][b], Ri);
+            if (boxDistanceSqr(p, boxes[r][b], dim) < Rb*Rb)
+            {
+                return true;
+            }
+        }
+        return false;
+    };
+
+    List<DynamicList<label>> send(nProcs);
+    for (label r = 0; r < nProcs; ++r)
+    {
+        if (r == me || !all[r].valid())
+        {
+            continue;
+        }
         for (label i = 0; i < n; ++i)
         {
-            const scalar reach = safety*max(radii[r], radius[i]);
-            const scalar reach2 = reach*reach;
-            bool near = false;
-            for (label t = 0; t < images.size() && !near; ++t)
+            bool found = false;
+            for (label t = 0; t < images.size() && !found; ++t)
             {
-                near = boxDistanceSqr(images[t].apply(x[i]), B, dim) < reach2;
-                for (label k = ghostStart[i]; k < ghostStart[i + 1] && !near; ++k)
+                found = near(images[t].apply(x[i]), r, radius[i]);
+                for (label k = ghostStart[i]; k < ghostStart[i + 1] && !found; ++k)
                 {
-                    near =
-                        boxDistanceSqr
-                        (
-                            images[t].apply(ghostPosition[ghostOf[k]]), B, dim
-                        ) < reach2;
+                    found =
+                        near(images[t].apply(ghostPosition[ghostOf[k]]), r, radius[i]);
                 }
             }
-            if (near)
+            if (found)
             {
                 send[r].append(i);
             }

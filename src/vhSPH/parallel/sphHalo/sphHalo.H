@@ -11,10 +11,11 @@ Description
     parallel run.  J is a neighbour of I when |x_I - T(x_J)| < max(R_I, R_J)
     for an image T of the search (the identity, periodic shifts, symmetry
     reflections), or when a mirror ghost G(x_J) is; every rank k knows the
-    box B_k of its particles and their largest list radius R_k, so rank r
+    boxes B_kb of runs of its particles (16 runs of its storage order, which
+    is along a Morton curve) and their largest list radii R_kb, so rank r
     sends its particle J to rank k when T(x_J) or T(G(x_J)) lies within
-    max(R_k, R_J) of B_k for some T: for any decomposition, whatever the
-    ranks that touch (a corner, or none where h has grown tenfold).
+    max(R_kb, R_J) of some B_kb for some T: for any decomposition, whatever
+    the ranks that touch (a corner, or none where h has grown tenfold).
 
     build() makes the send map (and the counts each rank receives); the
     exchanges then send fields of the registry with given flags along it:
@@ -77,7 +78,8 @@ public:
 
         //- The send map for the local particles (positions x, list radii),
         //- the images of the search and the mirror ghosts of the local
-        //- particles (positions and parents) (collective)
+        //- particles (positions and parents), for the ranks' own particles
+        //- (collective)
         void build
         (
             const UList<point>& x,
@@ -86,6 +88,34 @@ public:
             const UList<point>& ghostPosition,
             const labelUList& ghostParent,
             const label dim
+        );
+
+        //- The same for other targets: every rank asks for the particles
+        //- within reach of its box targetBox (its reach targetRadius, 0
+        //- for query points: the particles' own radius counts)
+        void build
+        (
+            const UList<point>& x,
+            const scalarField& radius,
+            const UList<imageTransform>& images,
+            const UList<point>& ghostPosition,
+            const labelUList& ghostParent,
+            const label dim,
+            const boundBox& targetBox,
+            const scalar targetRadius
+        );
+
+        //- The same for several boxes of every rank, each with its reach
+        void build
+        (
+            const UList<point>& x,
+            const scalarField& radius,
+            const UList<imageTransform>& images,
+            const UList<point>& ghostPosition,
+            const labelUList& ghostParent,
+            const label dim,
+            const UList<boundBox>& targetBoxes,
+            const scalarList& targetRadii
         );
 
         //- Number of halo particles this rank receives

@@ -5,53 +5,129 @@
 \*---------------------------------------------------------------------------*/
 
 #include "sphPartition.H"
-#include "mortonOrder.H"
 #include "Pstream.H"
 #include "PstreamBuffers.H"
 #include "PstreamReduceOps.H"
+#include "boundBox.H"
 #include <algorithm>
-#include <limits>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::sphPartition::sphPartition(const boundBox& domain, const label dim)
+Foam::sphPartition::sphPartition(const label dim)
 :
-    domain_(domain),
     dim_(dim),
-    splitters_(Pstream::nProcs() + 1, std::numeric_limits<uint64_t>::max())
+    cutDirection_(max(Pstream::nProcs() - 1, label(0)), Zero),
+    cutValue_(max(Pstream::nProcs() - 1, label(0)), GREAT)
+{}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::label Foam::sphPartition::cut
+(
+    List<std::pair<point, scalar>>& samples,
+    const label begin,
+    const label end,
+    const label nRanks,
+    label node
+)
 {
-    splitters_[0] = 0;
+    if (nRanks <= 1)
+    {
+        return node;
+    }
+    const label nLower = nRanks/2;
+
+    // Across the longest side of the samples' box
+    boundBox bb;
+    for (label k = begin; k < end; ++k)
+    {
+        bb.add(samples[k].first);
+    }
+    label dir = 0;
+    if (bb.valid())
+    {
+        for (label d = 1; d < dim_; ++d)
+        {
+            if (bb.span()[d] > bb.span()[dir]) dir = d;
+        }
+    }
+    std::sort
+    (
+        samples.begin() + begin, samples.begin() + end,
+        [dir](const std::pair<point, scalar>& a, const std::pair<point, scalar>& b)
+        {
+            return a.first[dir] < b.first[dir];
+        }
+    );
+
+    // Where the weight below is the lower ranks' share
+    scalar total = 0;
+    for (label k = begin; k < end; ++k) total += samples[k].second;
+    const scalar target = total*nLower/nRanks;
+    scalar below = 0;
+    label split = begin;
+    while (split < end && below + 0.5*samples[split].second < target)
+    {
+        below += samples[split].second;
+        ++split;
+    }
+    scalar value = GREAT;
+    if (split > begin && split < end)
+    {
+        value = 0.5*(samples[split - 1].first[dir] + samples[split].first[dir]);
+    }
+    else if (split == begin && begin < end)
+    {
+        value = samples[begin].first[dir];
+    }
+    cutDirection_[node] = dir;
+    cutValue_[node] = value;
+
+    node = cut(samples, begin, split, nLower, node + 1);
+    return cut(samples, split, end, nRanks - nLower, node);
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-uint64_t Foam::sphPartition::key(const point& x) const
+Foam::label Foam::sphPartition::owner(const point& x) const
 {
-    return mortonKey
-    (
-        x, domain_.min(), max(domain_.span(), vector::uniform(VSMALL)), dim_
-    );
+    label node = 0;
+    label first = 0;
+    label nRanks = Pstream::nProcs();
+    while (nRanks > 1)
+    {
+        const label nLower = nRanks/2;
+        if (x[cutDirection_[node]] < cutValue_[node])
+        {
+            nRanks = nLower;
+            node += 1;
+        }
+        else
+        {
+            first += nLower;
+            node += nLower;         // past the lower subtree's nLower - 1 cuts
+            nRanks -= nLower;
+        }
+    }
+    return first;
 }
 
 
-Foam::label Foam::sphPartition::owner(const uint64_t key) const
+bool Foam::sphPartition::setCuts
+(
+    const labelList& directions,
+    const scalarList& values
+)
 {
-    // The last r with splitters_[r] <= key
-    const label nProcs = splitters_.size() - 1;
-    const label r =
-        label(std::upper_bound(splitters_.begin(), splitters_.end(), key) - splitters_.begin()) - 1;
-    return min(max(r, label(0)), nProcs - 1);
-}
-
-
-bool Foam::sphPartition::setSplitters(const List<uint64_t>& s)
-{
-    if (s.size() != Pstream::nProcs() + 1)
+    const label nCuts = max(Pstream::nProcs() - 1, label(0));
+    if (directions.size() != nCuts || values.size() != nCuts)
     {
         return false;
     }
-    splitters_ = s;
+    cutDirection_ = directions;
+    cutValue_ = values;
     return true;
 }
 
@@ -59,68 +135,43 @@ bool Foam::sphPartition::setSplitters(const List<uint64_t>& s)
 void Foam::sphPartition::balance(const sphCloud& cloud)
 {
     const label nProcs = Pstream::nProcs();
+    const label me = Pstream::myProcNo();
     const label n = cloud.nLocal();
 
-    // Samples of the sorted local keys, each standing for n/nSamples
-    // particles
-    constexpr label nSamples = 64;
-    List<uint64_t> keys(n);
-    for (label i = 0; i < n; ++i)
-    {
-        keys[i] = key(cloud.position[i]);
-    }
-    std::sort(keys.begin(), keys.end());
-    List<List<uint64_t>> samples(nProcs);
+    // Samples, every (n/nSamples)-th particle, each standing for
+    // n/nSamples particles
+    constexpr label nSamples = 256;
+    List<pointField> samples(nProcs);
     labelList counts(nProcs, Zero);
-    counts[Pstream::myProcNo()] = n;
-    List<uint64_t>& mine = samples[Pstream::myProcNo()];
-    if (n)
+    counts[me] = n;
     {
-        mine.setSize(nSamples);
-        forAll(mine, k)
+        const label m = min(n, nSamples);
+        pointField& mine = samples[me];
+        mine.setSize(m);
+        for (label k = 0; k < m; ++k)
         {
-            mine[k] = keys[min(n - 1, label((k + 0.5)*n/nSamples))];
+            mine[k] = cloud.position[(k*n)/m];
         }
     }
     Pstream::gatherList(samples);
     Pstream::gatherList(counts);
 
-    List<uint64_t> s(nProcs + 1, std::numeric_limits<uint64_t>::max());
-    s[0] = 0;
     if (Pstream::master())
     {
-        List<std::pair<uint64_t, scalar>> weighted;
-        scalar total = 0;
+        List<std::pair<point, scalar>> weighted;
         forAll(samples, r)
         {
-            const scalar w = samples[r].size() ? scalar(counts[r])/samples[r].size() : 0;
-            for (const uint64_t k : samples[r])
+            const scalar w =
+                samples[r].size() ? scalar(counts[r])/samples[r].size() : 0;
+            for (const point& p : samples[r])
             {
-                weighted.append(std::make_pair(k, w));
+                weighted.append(std::make_pair(p, w));
             }
-            total += counts[r];
         }
-        std::sort(weighted.begin(), weighted.end());
-        scalar cumulative = 0;
-        label next = 1;
-        forAll(weighted, k)
-        {
-            // the splitter at the sample where the running count passes a
-            // whole share (the sample's weight taken as centred on it)
-            const scalar mid = cumulative + 0.5*weighted[k].second;
-            while (next < nProcs && mid >= next*total/nProcs)
-            {
-                s[next++] = weighted[k].first;
-            }
-            cumulative += weighted[k].second;
-        }
-        for (label r = 1; r < nProcs; ++r)
-        {
-            s[r] = max(s[r], s[r - 1]);
-        }
+        cut(weighted, 0, weighted.size(), nProcs, 0);
     }
-    Pstream::scatter(s);
-    splitters_ = s;
+    Pstream::scatter(cutDirection_);
+    Pstream::scatter(cutValue_);
 }
 
 
@@ -134,7 +185,7 @@ Foam::label Foam::sphPartition::migrate(sphCloud& cloud) const
     DynamicList<label> keep(n);
     for (label i = 0; i < n; ++i)
     {
-        const label r = owner(key(cloud.position[i]));
+        const label r = owner(cloud.position[i]);
         if (r == me)
         {
             keep.append(i);

@@ -7,18 +7,24 @@ Class
     Foam::sphPartition
 
 Description
-    Which rank computes which particle in a parallel run: rank r owns the
-    particles whose Morton key (in the box of the domain, the background
-    mesh's bounds) lies in [s_r, s_r+1).  The splitters s are chosen so that
-    every rank has about as many particles (balance(): from 64 samples of
-    every rank's sorted keys, weighted by its count), whatever moves where:
-    the dam break that carries the water from one side to the other keeps
-    its ranks balanced.  A particle whose key leaves its rank's range moves
+    Which rank computes which particle in a parallel run: an orthogonal
+    recursive bisection of the domain.  The ranks are halved, and the
+    region cut across its longest side where the particles divide in the
+    same proportion, until every rank has a box of its own: compact regions
+    (a small halo) with about as many particles each (balance(): from 256
+    samples of every rank's particles, weighted by its count).  The dam
+    break that carries the water from one side to the other keeps its ranks
+    balanced: when the largest share passes 1.1 times the mean, the cuts
+    are made again.  A particle that leaves its rank's region moves
     (migrate()) with every field the registry marks carried.
+
+    The cuts are stored in preorder, one (direction, value) per internal
+    node; the shape of the tree follows from the number of ranks alone
+    (a node of n ranks has n/2 on its lower side).
 
     This is the computing partition only.  The processor directories keep
     the background mesh's decomposition (decomposePar): a particle is
-    written by the processor whose cells hold it (sphCaseWriter), so that
+    written by the processor whose cells hold it (sphCase), so that
     reconstructPar and foamToVTK read the result as any OpenFOAM case.
 
 SourceFiles
@@ -30,9 +36,10 @@ SourceFiles
 #define vhSPH_sphPartition_H
 
 #include "sphCloud.H"
-#include "boundBox.H"
 #include "labelList.H"
-#include <cstdint>
+#include "scalarList.H"
+#include "point.H"
+#include <utility>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -47,46 +54,62 @@ class sphPartition
 {
     // Private Data
 
-        //- The box of the keys, and the directions of motion
-        boundBox domain_;
+        //- Number of directions of motion
         label dim_;
 
-        //- Key ranges: rank r owns [splitters_[r], splitters_[r+1])
-        List<uint64_t> splitters_;
+        //- The cuts, in preorder: direction and value (lower side: x < value)
+        labelList cutDirection_;
+        scalarList cutValue_;
+
+
+    // Private Member Functions
+
+        //- Cut the samples [begin, end) (weighted) for nRanks ranks, from
+        //- node on; returns the node after this subtree
+        label cut
+        (
+            List<std::pair<point, scalar>>& samples,
+            const label begin,
+            const label end,
+            const label nRanks,
+            label node
+        );
 
 
 public:
 
     // Constructors
 
-        //- For a domain and the directions of motion; one rank owns all
-        //- until balance() or setSplitters()
-        sphPartition(const boundBox& domain, const label dim);
+        //- For the directions of motion; every particle on the master
+        //- until balance() or setCuts()
+        explicit sphPartition(const label dim);
 
 
     // Member Functions
 
-        //- The key of a position
-        uint64_t key(const point& x) const;
+        //- The rank whose region holds a position
+        label owner(const point& x) const;
 
-        //- The rank that owns a key
-        label owner(const uint64_t key) const;
-
-        //- The splitters (nProcs + 1 of them)
-        const List<uint64_t>& splitters() const
+        //- The cuts (nProcs - 1 of them)
+        const labelList& cutDirections() const
         {
-            return splitters_;
+            return cutDirection_;
         }
 
-        //- Set the splitters (from a written state); false when they do
-        //- not fit the number of ranks
-        bool setSplitters(const List<uint64_t>& s);
+        const scalarList& cutValues() const
+        {
+            return cutValue_;
+        }
 
-        //- Splitters that give every rank about the same number of the
-        //- cloud's local particles (collective)
+        //- Set the cuts (from a written state); false when they do not fit
+        //- the number of ranks
+        bool setCuts(const labelList& directions, const scalarList& values);
+
+        //- Cuts that give every rank about the same number of the cloud's
+        //- local particles (collective)
         void balance(const sphCloud& cloud);
 
-        //- Send every local particle whose key another rank owns there,
+        //- Send every local particle whose region is another rank's there,
         //- with its carried fields, and take in those sent here
         //- (collective); returns the number sent from here
         label migrate(sphCloud& cloud) const;

@@ -5,6 +5,8 @@
 \*---------------------------------------------------------------------------*/
 
 #include "meshPatchesWall.H"
+#include "processorPolyPatch.H"
+#include "PstreamReduceOps.H"
 #include "sphDictionaryChecks.H"
 #include "addToRunTimeSelectionTable.H"
 #include "polyMesh.H"
@@ -83,7 +85,17 @@ Foam::meshPatchesWall::meshPatchesWall
     for (const label patchi : selected)
     {
         const polyPatch& pp = patches[patchi];
-        if (pp.empty())
+        if (isA<processorPolyPatch>(pp))
+        {
+            continue;       // between the processors of a parallel run
+        }
+
+        // The plane of the patch's first face on the lowest rank that has
+        // faces of it (in parallel a rank may have none): every rank has
+        // every wall
+        label first = pp.size() ? Pstream::myProcNo() : labelMax;
+        reduce(first, minOp<label>());
+        if (first == labelMax)
         {
             continue;
         }
@@ -97,8 +109,15 @@ Foam::meshPatchesWall::meshPatchesWall
         }
         const vectorField nf(pp.faceNormals());
         const pointField cf(pp.faceCentres());
-        const vector n0 = nf[0];
-        const point c0 = cf[0];
+        vector n0(Zero);
+        point c0(Zero);
+        if (first == Pstream::myProcNo())
+        {
+            n0 = nf[0];
+            c0 = cf[0];
+        }
+        reduce(n0, sumOp<vector>());
+        reduce(c0, sumOp<vector>());
         forAll(nf, facei)
         {
             if

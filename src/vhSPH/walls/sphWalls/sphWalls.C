@@ -144,7 +144,8 @@ void Foam::sphWalls::buildGhosts
     const scalarField& reach,
     const labelUList& ids,
     sphGhosts& ghosts,
-    DynamicList<label>& ghostIds
+    DynamicList<label>& ghostIds,
+    const label idBase0
 ) const
 {
     const label n = x.size();
@@ -161,8 +162,12 @@ void Foam::sphWalls::buildGhosts
         return;
     }
 
-    label idBase = 0;
-    forAll(ids, i) idBase = max(idBase, ids[i] + 1);
+    label idBase = idBase0;
+    if (idBase < 0)
+    {
+        idBase = 0;
+        forAll(ids, i) idBase = max(idBase, ids[i] + 1);
+    }
     const scalar maxReach = max(reach);
     const label nW = mirrorWalls.size();
 

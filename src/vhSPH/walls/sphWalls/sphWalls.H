@@ -128,14 +128,16 @@ public:
         //- boundary mirror, and their ids (for the search), from the
         //- particles' ids.  The reach is the largest list radius: a ghost
         //- of J lies at least J's wall distance from every particle, and
-        //- any particle I with a larger radius R_I may see it
+        //- any particle I with a larger radius R_I may see it.  The ghost
+        //- ids start at idBase (default: past the largest id of x)
         void buildGhosts
         (
             const vectorField& x,
             const scalarField& reach,
             const labelUList& ids,
             sphGhosts& ghosts,
-            DynamicList<label>& ghostIds
+            DynamicList<label>& ghostIds,
+            const label idBase = -1
         ) const;
 };
 
