@@ -398,6 +398,7 @@ void Foam::sphModel::writeProcessors(Ostream& os)
         << ", halo " << halo << ", s per step " << seconds << nl
         << "    largest share over the mean " << stats_.imbalance
         << ", rebalanced " << stats_.nRebalanced << " times"
+        << ", particles migrated " << pt.migrated
         << ", halo particles sent per step " << sent/steps
         << " (" << bytes/steps << " bytes of fields)" << nl << endl;
 }

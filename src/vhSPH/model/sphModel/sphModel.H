@@ -116,6 +116,7 @@ public:
         label steps = 0;
         label iterations = 0;       //- Newton-Raphson corrections, summed
         label particleSteps = 0;
+        label migrated = 0;         //- Particles moved between ranks
 
         void reset() { *this = phaseTimes(); }
     };

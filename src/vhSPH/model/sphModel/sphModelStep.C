@@ -75,6 +75,7 @@ void Foam::sphModel::distribute(const bool rebalance)
         ++stats_.nRebalanced;
     }
     stats_.nMigrated = returnReduce(partition_.migrate(cloud_), sumOp<label>());
+    times_.migrated += stats_.nMigrated;
     stats_.imbalance = sphPartition::imbalance(cloud_.nLocal());
 }
 

@@ -450,13 +450,17 @@ void Foam::neighbourSearch::build
                     float(min(radius[i]*radius[i], scalar(1e30))),
                     marks.data()
                 );
-                // Keep the marked ones but the particle itself, visiting
-                // only the marks: eight at a time, each set bit of the word
-                // one marked candidate
+                // Keep the marked ones within max(R_I, R_J) in double
+                // precision, but the particle itself, visiting only the
+                // marks: eight at a time, each set bit of the word one
+                // marked candidate.  So a list holds exactly the neighbours
+                // within the radius, whatever the leaves (which depend on
+                // the other points: a parallel run's halo)
                 label m = 0;
                 label* kept = keep.data();
                 const label* code = candCode.cdata();
                 const unsigned char* mk = marks.cdata();
+                const scalar Ri = radius[i];
                 for (label c8 = 0; c8 < nCand; c8 += 8)
                 {
                     uint64_t word;
@@ -465,8 +469,21 @@ void Foam::neighbourSearch::build
                     {
                         const label c2 = c8 + (__builtin_ctzll(word) >> 3);
                         word &= word - 1;
+                        const scalar dx = candX[c2] - xi.x();
+                        scalar r2 = dx*dx;
+                        if (dim > 1)
+                        {
+                            const scalar dy = candY[c2] - xi.y();
+                            r2 += dy*dy;
+                        }
+                        if (dim > 2)
+                        {
+                            const scalar dz = candZ[c2] - xi.z();
+                            r2 += dz*dz;
+                        }
+                        const scalar R = max(Ri, candR[c2]);
                         kept[m] = code[c2];
-                        m += (code[c2] != i);
+                        m += (code[c2] != i && r2 < R*R);
                     }
                 }
                 ch.neighbours.append(SubList<label>(keep, m));
