@@ -264,6 +264,9 @@ setEntry "$w/system/controlDict" endTime 100
 setEntry "$w/system/controlDict" writeInterval 50
 decomposition "$w" 2 simple "(2 1 1)"
 (cd "$w" && runApplication decomposePar) || fail "writeNow: decomposePar"
+# OpenFOAM takes a file as modified when it is newer than
+# fileModificationSkew (10 s) past the time it was read: date it back first
+touch -d '-1 minute' "$w/system/controlDict"
 (cd "$w" && timeout 300 mpirun -np 2 --oversubscribe vhSPHFoam -parallel > log.vhSPHFoam 2>&1) &
 pid=$!
 for k in $(seq 1 60)
