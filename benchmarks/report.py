@@ -29,9 +29,20 @@ def load(name):
                        "corrections": float(m.group(9))})
     mem = re.search(r"^Memory: (\S+) bytes per particle", log, re.M)
     rss = int(open(os.path.join(d, "maxrss")).read().split()[-1])*1024
-    threads = int(name.split("-")[2])
-    return {"name": name, "particles": n, "threads": threads, "blocks": blocks,
-            "modelBytesPerParticle": float(mem.group(1)) if mem else None, "maxRSS": rss}
+    # NAME-SIZE-THREADS[-constantH], or NAME-SIZE-RrTt: R ranks of T threads
+    part = name.split("-")[2]
+    m = re.match(r"(\d+)r(\d+)t", part)
+    ranks, threads = (int(m.group(1)), int(m.group(2))) if m else (1, int(part))
+    r = {"name": name, "particles": n, "ranks": ranks, "threads": threads,
+         "cores": ranks*threads, "blocks": blocks,
+         "modelBytesPerParticle": float(mem.group(1)) if mem else None, "maxRSS": rss}
+    halo = re.findall(r"^Processors: particles .*?, halo \d*\(([^)]*)\).*\n.*halo particles sent per step (\S+) \((\S+) bytes", log, re.M)
+    if halo:
+        sizes = [int(v) for v in halo[-1][0].split()]
+        r["haloFraction"] = sum(sizes)/n
+        r["haloSentPerStep"] = float(halo[-1][1])
+        r["haloBytesPerStep"] = float(halo[-1][2])
+    return r
 
 
 def combine(blocks):
@@ -53,22 +64,22 @@ for name in names:
     r = load(name)
     c = combine(r["blocks"])
     r.update(c)
-    r["particleStepsPerSecondPerCore"] = r["particles"]/r["total"]/r["threads"]
+    r["particleStepsPerSecondPerCore"] = r["particles"]/r["total"]/r["cores"]
     result["runs"].append(r)
 
 print()
-print("%-24s %8s %3s %7s | %8s %8s %8s %8s %8s %8s | %11s %6s %9s" %
-      ("run", "N", "thr", "steps", "search", "density", "forces", "integr.", "output", "total",
+print("%-24s %8s %5s %7s | %8s %8s %8s %8s %8s %8s | %11s %6s %9s" %
+      ("run", "N", "rxt", "steps", "search", "density", "forces", "integr.", "output", "total",
        "p-steps/s/c", "NR/p", "MB RSS"))
 for r in result["runs"]:
-    print("%-24s %8d %3d %7d | %8.2e %8.2e %8.2e %8.2e %8.2e %8.2e | %11.3e %6.2f %9.1f" %
-          (r["name"], r["particles"], r["threads"], r["steps"], r["search"], r["density"], r["forces"],
+    print("%-24s %8d %2dx%-2d %7d | %8.2e %8.2e %8.2e %8.2e %8.2e %8.2e | %11.3e %6.2f %9.1f" %
+          (r["name"], r["particles"], r["ranks"], r["threads"], r["steps"], r["search"], r["density"], r["forces"],
            r["integration"], r["output"], r["total"], r["particleStepsPerSecondPerCore"],
            r["corrections"], r["maxRSS"]/2**20))
 
 by = {r["name"]: r for r in result["runs"]}
 summary = {}
-wet1 = [r for r in result["runs"] if r["name"].startswith("wet") and r["threads"] == 1
+wet1 = [r for r in result["runs"] if r["name"].startswith("wet") and r["cores"] == 1
         and not r["name"].endswith("constantH")]
 if wet1:
     rates = [r["particleStepsPerSecondPerCore"] for r in wet1]
@@ -104,6 +115,21 @@ for t in (1, cores):
               % (d["particles"], t, "s" if t > 1 else "", rate0, rate1, 100*(rate1/rate0 - 1), d["corrections"]))
         d["rateFirstInterval"] = rate0
         d["rateLastInterval"] = rate1
+# Ranks against threads: parallel efficiency = rate per core on R cores over
+# the rate on one
+for r in result["runs"]:
+    if r["ranks"] > 1:
+        size = r["name"].split("-")[1]
+        one = by.get("wet-%s-1" % size)
+        thr = by.get("wet-%s-%d" % (size, r["cores"]))
+        eff = r["particleStepsPerSecondPerCore"]/one["particleStepsPerSecondPerCore"] if one else float("nan")
+        r["parallelEfficiency"] = eff
+        print("  %s: %d ranks x %d thread(s): efficiency %.2f against 1 x 1%s; halo %.1f%% of the particles,"
+              " %.0f halo particles and %.3g MB of fields sent per step"
+              % (r["name"], r["ranks"], r["threads"], eff,
+                 (", %d threads of 1 rank: %.2f" % (r["cores"], thr["particleStepsPerSecondPerCore"]/one["particleStepsPerSecondPerCore"])) if thr and one else "",
+                 100*r.get("haloFraction", float("nan")), r.get("haloSentPerStep", float("nan")),
+                 r.get("haloBytesPerStep", float("nan"))/1e6))
 result["summary"] = summary
 with open(os.path.join(out, "benchmark.json"), "w") as f:
     json.dump(result, f, indent=1)
