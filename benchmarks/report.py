@@ -64,7 +64,8 @@ for name in names:
     r = load(name)
     c = combine(r["blocks"])
     r.update(c)
-    r["particleStepsPerSecondPerCore"] = r["particles"]/r["total"]/r["cores"]
+    # per core of the machine: ranks x threads beyond its cores share them
+    r["particleStepsPerSecondPerCore"] = r["particles"]/r["total"]/min(r["cores"], cores)
     result["runs"].append(r)
 
 print()
@@ -124,9 +125,10 @@ for r in result["runs"]:
         thr = by.get("wet-%s-%d" % (size, r["cores"]))
         eff = r["particleStepsPerSecondPerCore"]/one["particleStepsPerSecondPerCore"] if one else float("nan")
         r["parallelEfficiency"] = eff
-        print("  %s: %d ranks x %d thread(s): efficiency %.2f against 1 x 1%s; halo %.1f%% of the particles,"
+        print("  %s: %d ranks x %d thread(s)%s: efficiency %.2f against 1 x 1%s; halo %.1f%% of the particles,"
               " %.0f halo particles and %.3g MB of fields sent per step"
-              % (r["name"], r["ranks"], r["threads"], eff,
+              % (r["name"], r["ranks"], r["threads"],
+                 " (on %d cores)" % cores if r["cores"] > cores else "", eff,
                  (", %d threads of 1 rank: %.2f" % (r["cores"], thr["particleStepsPerSecondPerCore"]/one["particleStepsPerSecondPerCore"])) if thr and one else "",
                  100*r.get("haloFraction", float("nan")), r.get("haloSentPerStep", float("nan")),
                  r.get("haloBytesPerStep", float("nan"))/1e6))

@@ -214,8 +214,9 @@ decomposition "$fc" 2 simple "(2 1 1)"
 (cd "$fc" && runApplication decomposePar \
     && timeout 120 mpirun -np 2 --oversubscribe vhSPHFoam -parallel > log.vhSPHFoam 2>&1)
 rc=$?
-nMsg=$(grep -c "^\[[01]\] Particle 80 at .* left the background mesh" "$fc/log.vhSPHFoam")
-written=$(sed -n 's/^Wrote the state before the fault at time \(.*\)$/\1/p' "$fc/log.vhSPHFoam" | head -1)
+# (the ranks' outputs interleave: no anchors)
+nMsg=$(grep -c "\[[01]\] Particle 80 at .* left the background mesh" "$fc/log.vhSPHFoam")
+written=$(sed -n 's/.*Wrote the state before the fault at time \([0-9.e+-]*\).*/\1/p' "$fc/log.vhSPHFoam" | head -1)
 if [ $rc -ne 0 ] && [ $rc -ne 124 ] && [ "$nMsg" -eq 2 ] && [ -n "$written" ] \
     && [ -d "$fc/processor0/$written/lagrangian/water" ] && [ -d "$fc/processor1/$written" ]
 then

@@ -175,13 +175,56 @@ void Foam::sphHalo::build
         return false;
     };
 
-    List<DynamicList<label>> send(nProcs);
-    for (label r = 0; r < nProcs; ++r)
+    // The ranks this rank's particles (and ghosts) can reach at all, through
+    // some image: O(neighbouring ranks) per particle, not O(ranks)
+    boundBox mine;
+    for (const point& p : x) mine.add(p);
+    for (const point& p : ghostPosition) mine.add(p);
+    const scalar myReach = n ? max(radius) : 0;
+    DynamicList<label> candidates;
+    for (label r = 0; r < nProcs && mine.valid(); ++r)
     {
         if (r == me || !all[r].valid())
         {
             continue;
         }
+        const scalar R = safety*max(allRadius[r], myReach);
+        for (const imageTransform& T : images)
+        {
+            boundBox image;
+            for (label k = 0; k < 8; ++k)
+            {
+                image.add
+                (
+                    T.apply
+                    (
+                        point
+                        (
+                            (k & 1) ? mine.max().x() : mine.min().x(),
+                            (k & 2) ? mine.max().y() : mine.min().y(),
+                            (k & 4) ? mine.max().z() : mine.min().z()
+                        )
+                    )
+                );
+            }
+            scalar d2 = 0;
+            for (direction c = 0; c < dim; ++c)
+            {
+                const scalar gap =
+                    max(image.min()[c] - all[r].max()[c], all[r].min()[c] - image.max()[c]);
+                if (gap > 0) d2 += gap*gap;
+            }
+            if (d2 < R*R)
+            {
+                candidates.append(r);
+                break;
+            }
+        }
+    }
+
+    List<DynamicList<label>> send(nProcs);
+    for (const label r : candidates)
+    {
         for (label i = 0; i < n; ++i)
         {
             bool found = false;
