@@ -15,9 +15,9 @@
 #   4. a fault on one rank stops every rank with its message, after the
 #      state before it is written in every processor directory
 #   5. reconstructPar gives the serial answer, and foamToVTK reads it
-#   6. stopAt writeNow ends a parallel run with a time in every processor
-#      directory, and a time that only some processors hold (an interrupted
-#      write) is removed at the start
+#   6. SIGUSR1 to mpirun writes, stopAt writeNow ends a parallel run, each
+#      with a time in every processor directory, and a time that only some
+#      processors hold (an interrupted write) is removed at the start
 #   7. the fields on the mesh, reconstructed, are the serial ones
 . "$(dirname "$0")/lib.sh" "$1"
 
@@ -268,13 +268,32 @@ decomposition "$w" 2 simple "(2 1 1)"
 # OpenFOAM takes a file as modified when it is newer than
 # fileModificationSkew (10 s) past the time it was read: date it back first
 touch -d '-1 minute' "$w/system/controlDict"
-(cd "$w" && timeout 300 mpirun -np 2 --oversubscribe vhSPHFoam -parallel > log.vhSPHFoam 2>&1) &
-pid=$!
-for k in $(seq 1 60)
+(cd "$w" && exec mpirun -np 2 --oversubscribe vhSPHFoam -parallel > log.vhSPHFoam 2>&1) &
+pid=$!          # mpirun itself
+waitSteps()
+{
+    local k
+    for k in $(seq 1 120)
+    do
+        [ "$(grep -c '^Time = ' "$w/log.vhSPHFoam" 2>/dev/null)" -ge "$1" ] && return 0
+        sleep 0.5
+    done
+}
+# SIGUSR1 (writeNowSignal) to mpirun, which forwards it: a write, and on
+waitSteps 30
+kill -USR1 $pid 2>/dev/null
+for k in $(seq 1 40)
 do
-    [ "$(grep -c '^Time = ' "$w/log.vhSPHFoam" 2>/dev/null)" -ge 30 ] && break
+    tUsr0=$(lastTime "$w/processor0"); tUsr1=$(lastTime "$w/processor1")
+    [ "$tUsr0" != 0 ] && [ "$tUsr0" = "$tUsr1" ] && break
     sleep 0.5
 done
+if [ "$tUsr0" = "$tUsr1" ] && [ "$tUsr0" != 0 ] && kill -0 $pid 2>/dev/null
+then
+    pass "SIGUSR1 to mpirun (writeNowSignal): both processors wrote t = $tUsr0 and the run went on"
+else
+    fail "SIGUSR1: last times '$tUsr0' and '$tUsr1'"
+fi
 setEntry "$w/system/controlDict" stopAt writeNow
 wait $pid
 rc=$?

@@ -15,6 +15,7 @@ Description
 #include "scopedTimer.H"
 #include "PstreamReduceOps.H"
 #include "SubField.H"
+#include "ListListOps.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -74,9 +75,68 @@ void Foam::sphModel::distribute(const bool rebalance)
         partition_.balance(cloud_);
         ++stats_.nRebalanced;
     }
+    // Every particle on exactly one rank after the move: the count and the
+    // sum of the ids are those before it, else the ids lost or doubled, by
+    // name
+    const labelList idsBefore(SubList<label>(cloud_.id, cloud_.nLocal()));
+    const label nBefore = returnReduce(idsBefore.size(), sumOp<label>());
+    scalar idSum = 0;
+    for (const label id : idsBefore) idSum += id;
+    const scalar idSumBefore = returnReduce(idSum, sumOp<scalar>());
+
     stats_.nMigrated = returnReduce(partition_.migrate(cloud_), sumOp<label>());
     times_.migrated += stats_.nMigrated;
     stats_.imbalance = sphPartition::imbalance(cloud_.nLocal());
+
+    idSum = 0;
+    for (label i = 0; i < cloud_.nLocal(); ++i) idSum += cloud_.id[i];
+    if
+    (
+        returnReduce(cloud_.nLocal(), sumOp<label>()) != nBefore
+     || returnReduce(idSum, sumOp<scalar>()) != idSumBefore
+    )
+    {
+        List<labelList> before(Pstream::nProcs()), after(Pstream::nProcs());
+        before[Pstream::myProcNo()] = idsBefore;
+        after[Pstream::myProcNo()] = SubList<label>(cloud_.id, cloud_.nLocal());
+        Pstream::gatherList(before);
+        Pstream::gatherList(after);
+        Pstream::scatterList(before);
+        Pstream::scatterList(after);
+        labelList a(ListListOps::combine<labelList>(before, accessOp<labelList>()));
+        labelList b(ListListOps::combine<labelList>(after, accessOp<labelList>()));
+        Foam::sort(a);
+        Foam::sort(b);
+        DynamicList<label> lost, doubled;
+        label i = 0, j = 0;
+        while (i < a.size() || j < b.size())
+        {
+            if (j < b.size() && j + 1 < b.size() && b[j] == b[j + 1])
+            {
+                doubled.append(b[j]);
+            }
+            if (i < a.size() && (j >= b.size() || a[i] < b[j]))
+            {
+                lost.append(a[i++]);
+            }
+            else if (j < b.size() && (i >= a.size() || b[j] < a[i]))
+            {
+                ++j;
+            }
+            else
+            {
+                ++i;
+                ++j;
+            }
+        }
+        FatalErrorInFunction
+            << "Moving particles between the ranks lost or doubled some: "
+            << nBefore << " particles before, "
+            << returnReduce(cloud_.nLocal(), sumOp<label>()) << " after;"
+            << " lost ids " << flatOutput(SubList<label>(lost, min(lost.size(), label(20))))
+            << ", doubled ids " << flatOutput(SubList<label>(doubled, min(doubled.size(), label(20))))
+            << nl << exit(FatalError);
+    }
 }
 
 
