@@ -555,9 +555,12 @@ TEST_CASE("the pair viscosity in the force loop equals the separate loop", "[vis
     tm().initialise();
     sphCloud& c = tm.cloud();
 
+    for (const bool signal : {false, true})
+    {
     pairViscosity av;
-    av.alpha = 0.3;
-    av.beta = 0.5;
+    av.alpha = signal ? 1 : 0.3;
+    av.beta = signal ? 2 : 0.5;
+    av.signalVelocity = signal;
     vectorField aFused(c.size());
     scalarField rateFused(c.size());
     const scalar pFused = tm().interactions().internalForces
@@ -575,7 +578,7 @@ TEST_CASE("the pair viscosity in the force loop equals the separate loop", "[vis
     );
     const scalar pSplit = tm().interactions().artificialViscosity
     (
-        c, tm().search(), tm().ghosts(), av.alpha, av.beta, c.velocity, aSplit
+        c, tm().search(), tm().ghosts(), av, c.velocity, aSplit
     );
 
     scalar worst = 0, scale = 0;
@@ -584,8 +587,9 @@ TEST_CASE("the pair viscosity in the force loop equals the separate loop", "[vis
         worst = max(worst, mag(aFused[i] - aSplit[i]));
         scale = max(scale, mag(aSplit[i]));
     }
-    INFO("fused " << pFused << " split " << pSplit);
+    INFO((signal ? "signal velocity" : "Monaghan 1992") << ": fused " << pFused << " split " << pSplit);
     CHECK(pSplit > 0);
     CHECK(mag(pFused - pSplit) < 1e-12*pSplit);
     CHECK(worst < 1e-12*scale);
+    }
 }

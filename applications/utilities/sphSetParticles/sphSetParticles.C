@@ -24,6 +24,7 @@ Description
         massFrom    latticeSum;     // latticeSum (exact interior density) | spacing
         wallClearance 0.5;          // no site nearer than this x dx to a
                                     // wall of constant/sphWalls (nor behind it)
+        relaxation { time 10; }     // optional: relax to rest first (sphRelaxation)
         regions                     // a site belongs to the last region holding it
         {
             dam
@@ -57,6 +58,7 @@ Description
 #include "sphRegion.H"
 #include "particleLattice.H"
 #include "sphCloudIO.H"
+#include "sphRelaxation.H"
 
 using namespace Foam;
 
@@ -221,7 +223,7 @@ int main(int argc, char *argv[])
     #include "createMesh.H"
 
     const sphCaseInput input(mesh);
-    const autoPtr<sphModel> modelPtr(input.newModel());
+    autoPtr<sphModel> modelPtr(input.newModel());
     const sphModel& model = *modelPtr;
     const label dim = model.dim();
     const scalar rhoW =
@@ -237,7 +239,8 @@ int main(int argc, char *argv[])
     );
     sphDict::checkKeywords
     (
-        setDict, {"lattice", "dx", "origin", "massFrom", "wallClearance", "regions"}
+        setDict,
+        {"lattice", "dx", "origin", "massFrom", "wallClearance", "regions", "relaxation"}
     );
     const latticeSettings ls(readLattice(setDict, dim));
     const particleLattice lattice(dim, ls.type, ls.dx, ls.origin);
@@ -308,13 +311,37 @@ int main(int argc, char *argv[])
         cloud.id[i] = i;
     }
 
+    // Relaxed to an equilibrium of the run's model, then the regions'
+    // velocities
+    if (setDict.found("relaxation", keyType::LITERAL))
+    {
+        const sphRelaxation relaxation(sphDict::subDict(setDict, "relaxation"));
+        sphModel& m = modelPtr.ref();
+        m.cloud() = cloud;
+        Info<< "Relaxation of the cloud to rest" << nl;
+        const sphRelaxation::result r = relaxation.relax(m);
+        Info<< "    after " << r.time << " s (" << r.steps << " steps, "
+            << r.peaks << " stops): largest |a| h/c "
+            << r.maxSpeed << ", " << r.maxSpeed/max(r.waveSpeed, VSMALL)
+            << " of the largest wave speed "
+            << (r.converged ? "(converged)" : "(not converged: more time?)")
+            << nl;
+        // (stored in another order: the ids are the site indices)
+        cloud = m.cloud();
+        forAll(cloud.position, i)
+        {
+            cloud.velocity[i] = regions[owner[cloud.id[i]]].U();
+        }
+    }
+
+
     // Inside the mesh
     const labelList cells(sphCellLocator(mesh).findCells(cloud.position));
     forAll(cells, i)
     {
         if (cells[i] < 0)
         {
-            const word& name = regions[owner[i]].name();
+            const word& name = regions[owner[cloud.id[i]]].name();
             FatalIOErrorInFunction(regionsDict.subDict(name))
                 << "Region " << name << " of " << regionsDict.name()
                 << " puts particle " << i << " at " << cloud.position[i]

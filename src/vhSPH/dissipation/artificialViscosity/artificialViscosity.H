@@ -85,7 +85,7 @@ public:
         {
             return interactions.artificialViscosity
             (
-                cloud, neighbours, ghosts, alpha_, beta_, U, accel
+                cloud, neighbours, ghosts, pairViscosityCoeffs(), U, accel
             );
         }
 

@@ -77,12 +77,14 @@ struct densityControls
 };
 
 
-//- Coefficients of Monaghan's pair viscosity, when it is evaluated in the
-//- loop of the internal forces (alpha = beta = 0: none)
+//- Coefficients of a pair viscosity evaluated in the loop of the internal
+//- forces (alpha = beta = 0: none): Monaghan's (1992) form, or the signal
+//- velocity form of Monaghan (1997), modelled on Riemann solvers
 struct pairViscosity
 {
     scalar alpha = 0;
     scalar beta = 0;
+    bool signalVelocity = false;
 
     bool active() const
     {
@@ -239,15 +241,15 @@ public:
             const haloFill& fillHalo = haloFill()
         ) const = 0;
 
-        //- Add Monaghan's artificial viscosity (alpha, beta) for the
-        //- velocities U to accel.  Returns the dissipation rate.
+        //- Add the pair viscosity (Monaghan's 1992 form, or the signal
+        //- velocity form) for the velocities U to accel.  Returns the
+        //- dissipation rate.
         virtual scalar artificialViscosity
         (
             const sphCloud& cloud,
             const neighbourSearch& neighbours,
             const sphGhosts& ghosts,
-            const scalar alpha,
-            const scalar beta,
+            const pairViscosity& viscosity,
             const vectorField& U,
             vectorField& accel
         ) const = 0;

@@ -160,8 +160,7 @@ public:
             const sphCloud& cloud,
             const neighbourSearch& neighbours,
             const sphGhosts& ghosts,
-            const scalar alpha,
-            const scalar beta,
+            const pairViscosity& viscosity,
             const vectorField& U,
             vectorField& accel
         ) const;

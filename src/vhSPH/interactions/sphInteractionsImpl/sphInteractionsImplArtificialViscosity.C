@@ -10,6 +10,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "monaghanPi.H"
+#include "signalVelocityPi.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -19,12 +20,14 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::artificialViscosity
     const sphCloud& cloud,
     const neighbourSearch& neighbours,
     const sphGhosts& ghosts,
-    const scalar alpha,
-    const scalar beta,
+    const pairViscosity& viscosity,
     const vectorField& U,
     vectorField& accel
 ) const
 {
+    const scalar alpha = viscosity.alpha;
+    const scalar beta = viscosity.beta;
+    const bool signal = viscosity.signalVelocity;
     const label n = cloud.size();
     const label nLocal = cloud.nLocal();
     const vectorField& x = cloud.position;
@@ -70,10 +73,16 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::artificialViscosity
                     continue;
                 }
                 const scalar r = std::sqrt(r2);
-                const scalar Pi = monaghanPi
-                (
-                    vx, r2, hi, h[j], c[i], c[j], rho[i], rho[j], alpha, beta
-                );
+                const scalar Pi =
+                    signal
+                  ? signalVelocityPi
+                    (
+                        vx, r, hi, h[j], c[i], c[j], rho[i], rho[j], alpha, beta
+                    )
+                  : monaghanPi
+                    (
+                        vx, r2, hi, h[j], c[i], c[j], rho[i], rho[j], alpha, beta
+                    );
 
                 const scalar wij = inI ? K::dWdrOverR(r, 1/hi) : 0;
                 const scalar wji = inJ ? K::dWdrOverR(r, 1/h[j]) : 0;

@@ -5,12 +5,13 @@
 
 Description
     sphInteractionsImpl::internalForces: -T_I/m_I of eq. (41) with the wall
-    contact force (42), the density rate (25), and Monaghan's viscosity in
-    the same loop when it is chosen.
+    contact force (42), the density rate (25), and a pair viscosity
+    (monaghanPi.H or signalVelocityPi.H) in the same loop when it is chosen.
 
 \*---------------------------------------------------------------------------*/
 
 #include "monaghanPi.H"
+#include "signalVelocityPi.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -50,6 +51,7 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::internalForces
 ) const
 {
     const bool av = viscosity.active();
+    const bool signal = viscosity.signalVelocity;
     const scalar avAlpha = viscosity.alpha;
     const scalar avBeta = viscosity.beta;
     const scalarField& c = cloud.soundSpeed;
@@ -154,11 +156,18 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::internalForces
                     const scalar vx = vij & d;
                     if (vx < 0)
                     {
-                        const scalar Pi = monaghanPi
-                        (
-                            vx, r2, h[i], h[j], c[i], c[j], rho[i], rho[j],
-                            avAlpha, avBeta
-                        );
+                        const scalar Pi =
+                            signal
+                          ? signalVelocityPi
+                            (
+                                vx, r, h[i], h[j], c[i], c[j], rho[i], rho[j],
+                                avAlpha, avBeta
+                            )
+                          : monaghanPi
+                            (
+                                vx, r2, h[i], h[j], c[i], c[j], rho[i], rho[j],
+                                avAlpha, avBeta
+                            );
                         aVisc += (m[j]*Pi*0.5*(wij + wjiKernel))*d;
                     }
                 }

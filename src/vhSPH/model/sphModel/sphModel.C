@@ -228,7 +228,7 @@ Foam::scalar Foam::sphModel::stableDeltaT(const scalar maxCo) const
         );
         hMin = min(hMin, c.smoothingLength[i]);
     }
-    dt = min(dt, barrier_.timeScale(c, contacts_));
+    dt = min(dt, barrier_.timeScale(c, contacts_, maxCo));
     reduce(dt, minOp<scalar>());
     reduce(hMin, minOp<scalar>());
 

@@ -95,7 +95,8 @@ Foam::scalar Foam::contactBarrier::energy
 Foam::scalar Foam::contactBarrier::timeScale
 (
     const sphCloud& cloud,
-    const wallContacts& contacts
+    const wallContacts& contacts,
+    const scalar maxCo
 ) const
 {
     scalar dt = GREAT;
@@ -106,10 +107,26 @@ Foam::scalar Foam::contactBarrier::timeScale
     const label n = contacts.offsets.size() - 1;   // the local particles
     for (label i = 0; i < n; ++i)
     {
-        for (label c = contacts.offsets[i]; c < contacts.offsets[i + 1]; ++c)
+        const label first = contacts.offsets[i];
+        const label last = contacts.offsets[i + 1];
+        if (first == last)
         {
-            const scalar r0 = reach(cloud, i);
-            const scalar y = distance(contacts.distance[c], r0);
+            continue;
+        }
+        const scalar r0 = reach(cloud, i);
+        const vector& v = cloud.velocity[i];
+
+        // The particle's own CFL step bounds how far it goes in the step
+        // (the step is at most that): the barrier's stiffness at the
+        // deepest it can reach, so that a particle entering the barrier's
+        // range during the step is counted
+        const scalar dtParticle =
+            maxCo*cloud.smoothingLength[i]/max(cloud.soundSpeed[i] + mag(v), VSMALL);
+        for (label c = first; c < last; ++c)
+        {
+            const scalar approach = min(v & contacts.normal[c], scalar(0));
+            const scalar y =
+                distance(contacts.distance[c] + approach*dtParticle, r0);
             if (y < r0)
             {
                 // omega^2 = phi''(y) = K (2 r0^2/y^4 + 4 s r0/y^3)

@@ -114,12 +114,14 @@ public:
             const wallContacts& contacts
         ) const;
 
-        //- 1/omega of the stiffest contact (GREAT without one): the step
-        //- is at most maxCo times this
+        //- 1/omega of the stiffest contact (GREAT without one), at the
+        //- deepest each particle can reach in a step of its own CFL limit
+        //- (maxCo h/(c + |v|)): the step is at most maxCo times this
         scalar timeScale
         (
             const sphCloud& cloud,
-            const wallContacts& contacts
+            const wallContacts& contacts,
+            const scalar maxCo
         ) const;
 };
 

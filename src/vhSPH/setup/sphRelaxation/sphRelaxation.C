@@ -1,0 +1,168 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+\*---------------------------------------------------------------------------*/
+
+#include "sphRelaxation.H"
+#include "sphDictionaryChecks.H"
+#include "PstreamReduceOps.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::sphRelaxation::sphRelaxation(const dictionary& dict)
+:
+    time_(sphDict::getPositive(dict, "time")),
+    tolerance_(sphDict::getInRangeOrDefault(dict, "tolerance", 1e-4, 1e-12, 1)),
+    damping_(sphDict::getPositiveOrDefault(dict, "damping", 0.1*time_)),
+    maxCo_(sphDict::getInRangeOrDefault(dict, "maxCo", 0.3, 1e-6, 1))
+{
+    sphDict::checkKeywords(dict, {"time", "tolerance", "damping", "maxCo"});
+}
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- The speed the forces would give in the time a wave crosses h: the
+//- largest |a_I| h_I/c_I (with rest, every particle's force balanced)
+Foam::scalar residualSpeed(const Foam::sphCloud& cloud)
+{
+    using namespace Foam;
+    scalar s = 0;
+    for (label i = 0; i < cloud.nLocal(); ++i)
+    {
+        const scalar c = max(cloud.soundSpeed[i], VSMALL);
+        s = max(s, mag(cloud.acceleration[i])*cloud.smoothingLength[i]/c);
+    }
+    return returnReduce(s, maxOp<scalar>());
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::sphRelaxation::result Foam::sphRelaxation::relax(sphModel& model) const
+{
+    sphCloud& cloud = model.cloud();
+    result r;
+
+    cloud.velocity = Zero;
+    model.distribute(true);
+    model.initialise();
+
+    auto speeds = [&](scalar& vMax, scalar& cMax, scalar& kinetic)
+    {
+        vMax = 0;
+        cMax = 0;
+        kinetic = 0;
+        for (label i = 0; i < cloud.nLocal(); ++i)
+        {
+            const scalar v2 = magSqr(cloud.velocity[i]);
+            vMax = max(vMax, v2);
+            cMax = max(cMax, cloud.soundSpeed[i]);
+            kinetic += 0.5*cloud.mass[i]*v2;
+        }
+        vMax = std::sqrt(returnReduce(vMax, maxOp<scalar>()));
+        cMax = returnReduce(cMax, maxOp<scalar>());
+        kinetic = returnReduce(kinetic, sumOp<scalar>());
+    };
+
+    // FIRE (Bitzek, Koskinen, Gaehler, Moseler, Gumbsch 2006): the
+    // velocities are turned towards the forces while the power F.v is
+    // positive, and the step grows (to the stable step); when the power
+    // turns negative the particles stop and the step halves
+    constexpr scalar alphaStart = 0.1;
+    scalar alpha = alphaStart;
+    scalar dtScale = 1;
+    label nPositive = 0;
+    scalar vMax = 0, cMax = 0, kinetic = 0;
+    label nextReport = 0;
+    while (r.time < time_)
+    {
+        const scalar dt =
+            min(dtScale*model.stableDeltaT(maxCo_), time_ - r.time);
+        model.distribute(false);
+        if (!model.step(dt))
+        {
+            FatalErrorInFunction
+                << "A particle left the domain while the cloud was relaxed"
+                << " (relaxation in system/sphSetParticlesDict): lower maxCo,"
+                << " or look at the walls and the regions" << nl
+                << exit(FatalError);
+        }
+        r.time += dt;
+        ++r.steps;
+
+        const label n = cloud.nLocal();
+        scalar power = 0, v2 = 0, f2 = 0;
+        for (label i = 0; i < n; ++i)
+        {
+            const vector f = cloud.mass[i]*cloud.acceleration[i];
+            power += f & cloud.velocity[i];
+            v2 += magSqr(cloud.velocity[i]);
+            f2 += magSqr(f);
+        }
+        reduce(power, sumOp<scalar>());
+        reduce(v2, sumOp<scalar>());
+        reduce(f2, sumOp<scalar>());
+        speeds(vMax, cMax, kinetic);
+        const scalar aSpeed = residualSpeed(cloud);
+
+        // the weak damping
+        const scalar factor = std::exp(-dt/damping_);
+        if (power > 0)
+        {
+            const scalar mix = f2 > 0 ? alpha*std::sqrt(v2/f2) : 0;
+            for (label i = 0; i < n; ++i)
+            {
+                cloud.velocity[i] =
+                    factor
+                   *(
+                        (1 - alpha)*cloud.velocity[i]
+                      + mix*cloud.mass[i]*cloud.acceleration[i]
+                    );
+            }
+            if (++nPositive > 5)
+            {
+                dtScale = min(1.1*dtScale, scalar(1));
+                alpha *= 0.99;
+            }
+        }
+        else
+        {
+            cloud.velocity = Zero;
+            ++r.peaks;
+            dtScale = max(0.5*dtScale, scalar(0.05));
+            alpha = alphaStart;
+            nPositive = 0;
+        }
+        r.converged = vMax < tolerance_*cMax && aSpeed < tolerance_*cMax;
+        if (r.steps >= nextReport || r.converged)
+        {
+            Info<< "    relaxation t = " << r.time << ": largest speed "
+                << vMax/max(cMax, VSMALL) << ", largest |a| h/c "
+                << aSpeed/max(cMax, VSMALL) << " of the largest wave speed "
+                << cMax << "; kinetic energy " << kinetic << endl;
+            nextReport = 2*max(r.steps, label(50));
+        }
+        if (r.converged)
+        {
+            break;
+        }
+    }
+
+    // At rest: the density and forces of the relaxed positions
+    cloud.velocity = Zero;
+    model.initialise();
+    speeds(vMax, cMax, kinetic);
+    r.maxSpeed = residualSpeed(cloud);
+    r.waveSpeed = cMax;
+    return r;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,101 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Class
+    Foam::sphRelaxation
+
+Description
+    A start from rest: the particles of a lattice are not an equilibrium of
+    the discrete equations (next to walls, on a polar lattice, over a bed),
+    so water meant to be at rest would move.  A Hamiltonian system started
+    at an equilibrium stays there; relax() finds one by damped dynamics of
+    the same model (the walls, the bed, the equation of state and h of the
+    run): the time steps of the solver steered by FIRE (Bitzek et al.,
+    Phys. Rev. Lett. 97, 170201, 2006: while the power F.v is positive the
+    velocities turn towards the forces and the step grows back to the
+    stable one; when it turns negative every particle stops and the step
+    halves), with a weak velocity damping exp(-dt/tau), until the largest
+    speed, and the largest speed the forces give in the time a wave crosses
+    h (|a| h/c), are below tolerance times the largest wave speed sqrt(g d)
+    (or c), or the time is up.  The masses are kept; the positions
+    and densities relax.
+
+    Used by sphSetParticles (an entry of system/sphSetParticlesDict):
+    \verbatim
+        relaxation
+        {
+            time        10;     // largest relaxation time [s]
+            tolerance   1e-4;   // stop when max |v|, |a| h/c < tolerance max c [1e-4]
+            damping     1;      // tau [s] of the weak damping [time/10]
+            maxCo       0.3;    // Courant number of its steps [0.3]
+        }
+    \endverbatim
+
+SourceFiles
+    sphRelaxation.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef vhSPH_sphRelaxation_H
+#define vhSPH_sphRelaxation_H
+
+#include "sphModel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class sphRelaxation Declaration
+\*---------------------------------------------------------------------------*/
+
+class sphRelaxation
+{
+    // Private Data
+
+        const scalar time_;
+        const scalar tolerance_;
+        const scalar damping_;
+        const scalar maxCo_;
+
+
+public:
+
+    //- What a relaxation did
+    struct result
+    {
+        scalar time = 0;
+        label steps = 0;
+        label peaks = 0;
+        scalar maxSpeed = 0;        //- |a| h/c at the end
+        scalar waveSpeed = 0;       //- the largest c of the cloud
+        bool converged = false;
+    };
+
+
+    // Constructors
+
+        //- From the sub-dictionary relaxation
+        explicit sphRelaxation(const dictionary& dict);
+
+
+    // Member Functions
+
+        //- Relax the model's cloud (its positions, masses, densities as a
+        //- first guess) to rest; the velocities are zero at the end
+        result relax(sphModel& model) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
