@@ -2,7 +2,10 @@
 # Stops: SIGTERM (stopAtWriteNowSignal) and 'stopAt writeNow' end a run with
 # a complete write of the current state; runs killed (SIGKILL) at random
 # moments, many during writes, never leave a time directory that looks
-# complete but is not, and each restart picks the last complete one
+# complete but is not, and each restart picks the last complete one; a
+# controlDict modified during a run with irregular write times leaves one
+# directory per write time (the cloud and OpenFOAM's function-object state
+# together)
 . "$(dirname "$0")/lib.sh" "$1"
 
 fields="positions U acceleration mass rho densityRate p smoothingLength wallCorrection nNeighbours densityIterations origId origProcId depth"
@@ -131,4 +134,44 @@ then
     pass "a restart after the kills completes and leaves no incomplete write"
 else
     fail "incomplete writes left after the final restart"
+fi
+
+# 5. One write time, one directory.  Writing every step at irregular CFL
+# times after t = 1, OpenFOAM raises the time precision at most writes; the
+# function objects' state is written in the next Time::run(), after a
+# controlDict modified meanwhile is read again (Time::readDict set the
+# precision back to timePrecision, and the state went to a second
+# directory with no cloud).  The controlDict is modified three times during
+# the run (fileModificationSkew 0, so each is seen), then stopAt writeNow
+c="$runDir/names"
+newCase shallowWater/circularDamWet "$c"
+setEntry "$c/system/sphSetParticlesDict" dx 0.1
+setEntry "$c/system/controlDict" startFrom latestTime
+setEntry "$c/system/controlDict" endTime 100
+setEntry "$c/system/controlDict" maxDeltaT 1
+setEntry "$c/system/controlDict" writeControl timeStep
+setEntry "$c/system/controlDict" writeInterval 1
+setEntry "$c/system/controlDict" OptimisationSwitches/fileModificationSkew 0
+setEntry "$c/constant/sphProperties" meshFields "()"
+(cd "$c" && runApplication blockMesh && runApplication sphSetParticles) || { fail "names: set-up"; exit 1; }
+mv "$c/0" "$c/1"
+(cd "$c" && exec vhSPHFoam > log.vhSPHFoam 2>&1) &
+pid=$!
+for maxCo in 0.29 0.3 0.29
+do
+    sleep 2
+    setEntry "$c/system/controlDict" maxCo $maxCo
+done
+sleep 2
+setEntry "$c/system/controlDict" stopAt writeNow
+waitFor $pid 60
+rc=$?
+nTimes=$(cd "$c" && ls -d [0-9]* | wc -l)
+nRaised=$(grep -c "Increased the timePrecision" "$c/log.vhSPHFoam")
+orphans=$(cd "$c" && for d in $(ls -d [0-9]*); do [ -s "$d/lagrangian/water/positions" ] || echo "$d"; done)
+if [ $rc -eq 0 ] && [ "$nTimes" -gt 10 ] && [ "$nRaised" -gt 0 ] && [ -z "$orphans" ]
+then
+    pass "controlDict modified 4 times during a run writing at irregular times ($nRaised precision raises): each of the $nTimes time directories holds its cloud"
+else
+    fail "one write time, one directory: exit $rc, $nTimes times, $nRaised raises, directories without a cloud: $(echo $orphans)"
 fi

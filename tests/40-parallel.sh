@@ -17,7 +17,9 @@
 #   5. reconstructPar gives the serial answer, and foamToVTK reads it
 #   6. SIGUSR1 to mpirun writes, stopAt writeNow ends a parallel run, each
 #      with a time in every processor directory, and a time that only some
-#      processors hold (an interrupted write) is removed at the start
+#      processors hold (an interrupted write) is removed at the start; with
+#      irregular write times and a controlDict modified during the run,
+#      every time directory of every processor holds its cloud
 #   7. the fields on the mesh, reconstructed, are the serial ones
 . "$(dirname "$0")/lib.sh" "$1"
 
@@ -319,4 +321,39 @@ then
     pass "a time only one processor holds (t = $fake) is removed at the start, and the run goes on from t = $t0 that all hold"
 else
     fail "interrupted parallel write: exit $rc (see $w/log.restart)"
+fi
+# One write time, one directory: writing every step at irregular times
+# after t = 1 (OpenFOAM raises the time precision), controlDict modified
+# three times during the run, then stopAt writeNow (as tests/21-stops)
+n="$runDir/names"
+rm -rf "$n"; cp -r "$runDir/wet/serial" "$n"
+rm -rf "$n"/[1-9]* "$n"/0.[0-9]* "$n"/log.* "$n"/processor*
+mv "$n/0" "$n/1"
+setEntry "$n/system/controlDict" startTime 1
+setEntry "$n/system/controlDict" endTime 100
+setEntry "$n/system/controlDict" maxDeltaT 1
+setEntry "$n/system/controlDict" writeControl timeStep
+setEntry "$n/system/controlDict" writeInterval 1
+setEntry "$n/system/controlDict" OptimisationSwitches/fileModificationSkew 0
+decomposition "$n" 2 simple "(2 1 1)"
+(cd "$n" && runApplication decomposePar) || fail "names: decomposePar"
+(cd "$n" && exec mpirun -np 2 --oversubscribe vhSPHFoam -parallel > log.vhSPHFoam 2>&1) &
+pid=$!
+for maxCo in 0.29 0.3 0.29
+do
+    sleep 2
+    setEntry "$n/system/controlDict" maxCo $maxCo
+done
+sleep 2
+setEntry "$n/system/controlDict" stopAt writeNow
+wait $pid
+rc=$?
+nTimes=$(cd "$n/processor0" && ls -d [0-9]* | wc -l)
+nRaised=$(grep -c "Increased the timePrecision" "$n/log.vhSPHFoam")
+orphans=$(cd "$n" && for d in processor*/[0-9]*; do [ -e "$d/lagrangian" ] || [ -e "$d/uniform/vhSPHState" ] || echo "$d"; done)
+if [ $rc -eq 0 ] && [ "$nTimes" -gt 10 ] && [ "$nRaised" -gt 0 ] && [ -z "$orphans" ]
+then
+    pass "2 ranks, controlDict modified 4 times during a run writing at irregular times ($nRaised precision raises): each of the $nTimes times in each processor directory holds its written state"
+else
+    fail "one write time, one directory in parallel: exit $rc, $nTimes times, $nRaised raises, directories without the state: $(echo $orphans)"
 fi

@@ -35,6 +35,7 @@ Description
 #include "fvMesh.H"
 #include "columnFvMesh.H"
 #include "sphCase.H"
+#include "sphTime.H"
 #include "HashTable.H"
 #include <new>
 
@@ -52,7 +53,7 @@ int main(int argc, char *argv[])
     #include "setRootCase.H"
     #include "checkControlDict.H"
     #include "checkProcessorTimes.H"
-    #include "createTime.H"
+    #include "createSphTime.H"
     #include "createMesh.H"
     try
     {
