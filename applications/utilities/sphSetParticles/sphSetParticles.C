@@ -32,7 +32,9 @@ Description
                 type    box;        // box | circle | annulus | polygon (sphRegion)
                 min     (0 0 0);
                 max     (2 1 0);
-                depth   1;          // shallow water (or rho)
+                depth   1;          // shallow water (or rho, or eta: the
+                                    // free surface over the bed of
+                                    // sphProperties, depth = eta - b(x))
                 U       (0 0 0);    // default (0 0 0)
             }
             column { type circle; centre (0 0 0); radius 0.5; rho 1000; }
@@ -249,12 +251,20 @@ int main(int argc, char *argv[])
     const PtrList<sphRegion> regions(readRegions(regionsDict, dim, rhoW));
 
     // The sites of the regions, each to the last region holding it, none
-    // near a wall or behind it
+    // near a wall or behind it, nor (for a free-surface elevation eta) where
+    // the bed is at or above eta
     const pointField sites(latticeSites(lattice, regions, mesh.bounds(), dim));
     const boolList nearWall(nearWalls(model.walls(), sites, ls.clearance*ls.dx));
+    scalarField bed(sites.size(), Zero);
+    if (!model.bed().flat())
+    {
+        model.bed().values(sites, sites.size(), bed);
+    }
     DynamicList<point> x;
     DynamicList<label> owner;
-    labelList count(regions.size(), Zero);
+    DynamicList<scalar> rho;
+    labelList count(regions.size(), Zero), nDry(regions.size(), Zero);
+    scalarField rhoMin(regions.size(), GREAT), rhoMax(regions.size(), Zero);
     label nRemoved = 0;
     forAll(sites, s)
     {
@@ -269,9 +279,18 @@ int main(int argc, char *argv[])
         }
         else if (which >= 0)
         {
+            const scalar r = regions[which].rho(bed[s]);
+            if (!(r > 0))
+            {
+                ++nDry[which];
+                continue;
+            }
             x.append(sites[s]);
             owner.append(which);
+            rho.append(r);
             ++count[which];
+            rhoMin[which] = min(rhoMin[which], r);
+            rhoMax[which] = max(rhoMax[which], r);
         }
     }
     const label n = x.size();
@@ -303,10 +322,10 @@ int main(int argc, char *argv[])
         // polar: the ring cell's area, scaled as the square lattice's sum
         cloud.mass[i] =
             ls.type == particleLattice::type::polar
-          ? r.rho()*lattice.siteVolume(cloud.position[i])
+          ? rho[i]*lattice.siteVolume(cloud.position[i])
            *(ls.latticeSum ? 1/(sum*sqr(ls.dx)) : 1)
-          : ls.latticeSum ? r.rho()/sum : r.rho()*lattice.siteVolume();
-        cloud.density[i] = r.rho();
+          : ls.latticeSum ? rho[i]/sum : rho[i]*lattice.siteVolume();
+        cloud.density[i] = rho[i];
         cloud.velocity[i] = r.U();
         cloud.id[i] = i;
     }
@@ -363,10 +382,29 @@ int main(int argc, char *argv[])
     forAll(regions, ri)
     {
         const sphRegion& r = regions[ri];
-        Info<< "    " << r.name() << ": " << count[ri] << " particles, rho "
-            << r.rho() << ", mass "
-            << (ls.latticeSum ? r.rho()/sum : r.rho()*lattice.siteVolume())
-            << nl;
+        const scalar massPerRho = ls.latticeSum ? 1/sum : lattice.siteVolume();
+        Info<< "    " << r.name() << ": " << count[ri] << " particles";
+        if (!count[ri])
+        {
+            Info<< nl;
+        }
+        else if (r.fromEta())
+        {
+            Info<< " under eta " << r.eta() << ", rho " << rhoMin[ri]
+                << " to " << rhoMax[ri] << " (depth " << rhoMin[ri]/rhoW
+                << " to " << rhoMax[ri]/rhoW << "), mass " << rhoMin[ri]*massPerRho
+                << " to " << rhoMax[ri]*massPerRho << nl;
+        }
+        else
+        {
+            Info<< ", rho " << rhoMin[ri] << ", mass " << rhoMin[ri]*massPerRho
+                << nl;
+        }
+        if (nDry[ri])
+        {
+            Info<< "        " << nDry[ri] << " site(s) where the bed is at or"
+                << " above eta left dry" << nl;
+        }
     }
 
     sphCloudIO io(mesh, input.cloudName());

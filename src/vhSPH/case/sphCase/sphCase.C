@@ -65,6 +65,7 @@ Foam::sphCase::sphCase(Time& runTime, const fvMesh& mesh)
         << ", hRatio " << model.hRatio() << nl
         << "    equation of state   " << model.eos().type() << nl
         << "    dissipation         " << model.dissipation().description().c_str() << nl
+        << "    bed                 " << model.bed().description().c_str() << nl
         << "    walls               " << model.walls().size() << nl;
     if (model.periodic().any())
     {

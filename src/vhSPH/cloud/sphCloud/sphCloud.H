@@ -56,7 +56,8 @@ public:
         carried = 16,
         geometry = 32,
         haloSearch = 64,
-        haloForces = 128
+        haloForces = 128,
+        shallowWater = 256
     };
 
     //- A field's name (its file) and flags, as forAllFields gives them

@@ -26,6 +26,7 @@ Description
       haloSearch  sent to the ranks whose particles are within reach, before
                 the density solve (the search and the density sums)
       haloForces  sent to them after it (the forces; p and c follow from rho)
+      shallowWater  written only for the shallow-water equations
 
     Per particle I (equation numbers of the paper):
       - position x, velocity v (at the step, v^n), acceleration a^n, and
@@ -35,6 +36,8 @@ Description
       - densityRate (25) and that of the step before (the guess 57)
       - pressure p, sound speed c, internal energy per unit mass pi (33)
       - beta (24), wall correction Gamma (5)
+      - the bed elevation b(x_I) and the free surface eta = b + depth
+        (shallow water; sphBed)
       - nNeighbours (within 2h), densityIterations, origId, origProcId
 
 \*---------------------------------------------------------------------------*/
@@ -59,6 +62,8 @@ FIELD(scalar, soundSpeed,        "soundSpeed",       0,                         
 FIELD(scalar, internalEnergy,    "internalEnergy",   0,                                     Zero)  \
 FIELD(scalar, beta,              "beta",             haloForces,                            Zero)  \
 FIELD(scalar, wallGamma,         "wallCorrection",   written,                               1.0)   \
+FIELD(scalar, bedElevation,      "bed",              0,                                     Zero)  \
+FIELD(scalar, freeSurface,       "eta",              written|shallowWater,                  Zero)  \
 FIELD(label,  nNeighbours,       "nNeighbours",      written,                               Zero)  \
 FIELD(label,  densityIterations, "densityIterations", written,                              Zero)  \
 FIELD(label,  id,                "origId",           written|initial|carried|haloSearch,    -1)    \

@@ -59,7 +59,7 @@ bool Foam::functionObjects::sphProbes::read(const dictionary& dict)
             sphDict::badValue
             (
                 dict, "fields",
-                "names among depth rho p U smoothingLength volumeFraction", f
+                "names among depth eta rho p U smoothingLength volumeFraction", f
             );
         }
     }

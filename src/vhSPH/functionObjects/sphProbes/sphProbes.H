@@ -23,8 +23,8 @@ Description
             type            sphProbes;
             cloud           water;          // default: cloudName of sphProperties
             probeLocations  ((2 0.5 0));
-            fields          (depth U);      // depth, rho, p, U, smoothingLength,
-                                            // volumeFraction
+            fields          (depth U);      // depth, eta (b + depth), rho, p, U,
+                                            // smoothingLength, volumeFraction
             writeControl    timeStep;
             writeInterval   1;
         }

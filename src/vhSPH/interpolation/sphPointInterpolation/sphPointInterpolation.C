@@ -14,7 +14,7 @@
 
 const Foam::wordList Foam::sphPointInterpolation::names
 ({
-    "depth", "rho", "p", "U", "smoothingLength", "volumeFraction"
+    "depth", "eta", "rho", "p", "U", "smoothingLength", "volumeFraction"
 });
 
 
@@ -25,7 +25,15 @@ Foam::sphPointInterpolation::sphPointInterpolation
     const sphModel& model,
     const pointField& points
 )
+:
+    bed_(points.size(), Zero)
 {
+    // The bed at the points (eta = b + depth there)
+    if (!model.bed().flat())
+    {
+        model.bed().values(points, points.size(), bed_);
+    }
+
     // In parallel, the particles of other ranks within reach of the points
     // join this rank's (a copy of the cloud with them as its halo)
     autoPtr<sphCloud> withHalo;
@@ -113,13 +121,18 @@ Foam::tmp<Foam::scalarField> Foam::sphPointInterpolation::scalarValues
     {
         return density/model.eos().referenceDensity();
     }
+    if (name == "eta")
+    {
+        // the bed at the point and the depth of the water over it
+        return bed_ + density/model.eos().referenceDensity();
+    }
     if (name == "rho") return tmp<scalarField>::New(density);
     if (name == "p") return tmp<scalarField>::New(pressure);
     if (name == "smoothingLength") return tmp<scalarField>::New(smoothingLength);
     if (name == "volumeFraction") return tmp<scalarField>::New(volumeFraction);
 
     FatalErrorInFunction
-        << "No interpolated field '" << name << "'; expected depth, rho, p,"
+        << "No interpolated field '" << name << "'; expected depth, eta, rho, p,"
         << " smoothingLength or volumeFraction" << nl << exit(FatalError);
     return nullptr;
 }

@@ -13,7 +13,9 @@ Description
     V_J = m_J/rho_J, over the particles, their periodic and symmetry images
     and their mirror ghosts (whose velocity is dG/dx v).  volumeFraction is
     the denominator sum_J V_J W itself: about 1 in the fluid, 0 away from
-    it.  Every value is 0 where it is 0 and at points behind a wall.
+    it.  Every value is 0 where it is 0 and at points behind a wall.  The
+    free surface eta of shallow water is the bed at the point plus the
+    interpolated depth (so b where the bed is dry).
 
     One tree search over particles, ghosts and points, the points with
     radius 0, so that each point lists the particles within their own
@@ -47,6 +49,12 @@ class sphPointInterpolation
 :
     public pointValues
 {
+    // Private Data
+
+        //- The bed elevation at the points
+        scalarField bed_;
+
+
 public:
 
     //- The fields it gives
@@ -61,8 +69,8 @@ public:
 
     // Member Functions
 
-        //- A field by name: rho, p, smoothingLength, volumeFraction, or depth
-        //- (rho over the reference density)
+        //- A field by name: rho, p, smoothingLength, volumeFraction, depth
+        //- (rho over the reference density) or eta (b + depth)
         tmp<scalarField> scalarValues
         (
             const word& name,

@@ -544,7 +544,12 @@ void Foam::sphCloudIO::writeCloud
     (
         [&](const sphCloud::fieldInfo& info, const auto& fld)
         {
-            if (!info.has(which))
+            // (the free surface and the like: shallow water only)
+            if
+            (
+                !info.has(which)
+             || (info.has(sphCloud::shallowWater) && !(rhoW > 0))
+            )
             {
                 return;
             }

@@ -148,7 +148,8 @@ public:
             void writeField(const word& name, const labelField& fld);
 
             //- The cloud: the fields of the registry that have the flag
-            //- which (sphCloud::written, or initial for an initial cloud), the
+            //- which (sphCloud::written, or initial for an initial cloud;
+            //- those flagged shallowWater only when rhoW > 0), the
             //- positions with the cell of each particle, the depth rho/rhoW
             //- of shallow water (rhoW > 0), and cloudProperties for readers
             void writeCloud

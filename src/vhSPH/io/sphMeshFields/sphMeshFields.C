@@ -53,7 +53,7 @@ Foam::sphMeshFields::sphMeshFields
     std::string allowedNames;
     for (const word& f : sphPointInterpolation::names)
     {
-        if (f != "depth" || shallowWater)
+        if ((f != "depth" && f != "eta") || shallowWater)
         {
             allowedNames += (allowed.empty() ? "" : " ") + f;
             allowed.append(f);
@@ -67,8 +67,8 @@ Foam::sphMeshFields::sphMeshFields
             FatalIOErrorInFunction(dict)
                 << "Unknown field '" << f << "' in entry 'meshFields' of "
                 << dict.name()
-                << (f == "depth" ? " (depth needs the shallowWater equation"
-                    " of state)" : "")
+                << (f == "depth" || f == "eta" ? " (" + f + " needs the"
+                    " shallowWater equation of state)" : std::string()).c_str()
                 << "; expected some of (" << allowedNames.c_str() << ")" << nl
                 << exit(FatalIOError);
         }
@@ -117,7 +117,10 @@ void Foam::sphMeshFields::write(const sphModel& model, sphCloudIO& io) const
             continue;
         }
         dimensionSet dims(dimless);
-        if (f == "depth" || f == "smoothingLength") dims.reset(dimLength);
+        if (f == "depth" || f == "eta" || f == "smoothingLength")
+        {
+            dims.reset(dimLength);
+        }
         if (f == "rho") dims.reset(dimRho);
         if (f == "p") dims.reset(dimP);
         volScalarField fld

@@ -16,7 +16,8 @@ Description
 
     In constant/sphProperties:
     \verbatim
-        meshFields  (depth U volumeFraction);  // [()] also rho, p, smoothingLength
+        meshFields  (depth U volumeFraction);  // [()] also eta (b + depth),
+                                               // rho, p, smoothingLength
     \endverbatim
 
     The fields are written into the temporary directory of the write, with

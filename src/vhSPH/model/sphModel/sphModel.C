@@ -74,6 +74,7 @@ Foam::sphModel::sphModel
     interactions_(sphInteractions::New(*kernel_)),
     eos_(equationOfState::New(dict, g)),
     dissipation_(sphDissipation::New(dict)),
+    bed_(sphBed::New(dict, dim_, bounds)),
     walls_(wallsDict, dim_, meshPtr),
     densityControls_(readDensityControls(dict, *eos_)),
     barrier_
@@ -91,6 +92,8 @@ Foam::sphModel::sphModel
     ),
     g_(g),
     bodyForce_(inPlane(g)),
+    gBed_(mag(g)),
+    bedGradient_(),
     periodic_(periodicBox::read(dict, bounds, dim_)),
     cloud_(),
     parallel_(Pstream::parRun()),
@@ -121,9 +124,24 @@ Foam::sphModel::sphModel
             "cloudName", "nDimensions", "kernel", "wallCorrection",
             "smoothingLength", "hRatio", "density", "neighbourMargin",
             "equationOfState", "dissipation", "periodic", "checks",
-            "wallBarrier", "reorderInterval", "meshFields"
+            "wallBarrier", "reorderInterval", "meshFields", "bed"
         }
     );
+
+    // A bed is the shallow water's, over the whole domain
+    if (!bed_->flat())
+    {
+        if (!eos_->isShallowWater() || dim_ > 2)
+        {
+            FatalIOErrorInFunction(bed_->dict())
+                << "Entry 'bed' of " << dict.name() << ": a bed (type "
+                << bed_->type() << ") is for the shallow-water equations"
+                << " in 1-D or 2-D; this case has equationOfState "
+                << eos_->type() << " in " << dim_ << "-D" << nl
+                << exit(FatalIOError);
+        }
+        bed_->checkCovers(bounds);
+    }
 
     if (parallel_)
     {
@@ -193,6 +211,7 @@ void Foam::sphModel::restart()
         cloud_.density, cloud_.pressure, cloud_.soundSpeed,
         cloud_.internalEnergy
     );
+    evaluateBed();
 
     // The lists and contacts of the written state (the time step's barrier
     // limit and the statistics use them), as the run that wrote it had them
@@ -254,6 +273,7 @@ Foam::sphModel::totals Foam::sphModel::computeTotals() const
 {
     totals t;
     const sphCloud& c = cloud_;
+    const bool bed = !bed_->flat();
     for (label i = 0; i < c.nLocal(); ++i)
     {
         const scalar m = c.mass[i];
@@ -264,6 +284,10 @@ Foam::sphModel::totals Foam::sphModel::computeTotals() const
         t.kinetic += 0.5*m*magSqr(v);
         t.internal += m*c.internalEnergy[i];
         t.potential -= m*(bodyForce_ & c.position[i]);
+        if (bed)
+        {
+            t.potential += m*gBed_*c.bedElevation[i];
+        }
     }
     t.wallContact = barrier_.energy(c, contacts_);
     reduce(t.mass, sumOp<scalar>());

@@ -22,8 +22,9 @@ Description
         search    neighbour lists and wall contacts, radius 2h(1 + margin)
         density   Newton-Raphson to tolerance, h = h(rho), beta (51-58, 24)
         state     p, c, pi from the equation of state         (33)
-        forces    a(n+1) = g - (T + T_vis)/m                  (41, 42, 48, 49)
+        forces    a(n+1) = g - (T + T_vis)/m - g grad b       (41, 42, 48, 49)
                   with the contact barrier of gamma walls (contactBarrier)
+                  and the bed b(x) of shallow water (sphBed)
         kick      v(n+1) = v(n+1/2) + dt/2 a(n+1)
 
     which is the leap-frog (59)-(61) with variable steps written as
@@ -49,6 +50,8 @@ Description
         reorderInterval  10;             // Morton re-sort every N steps [10]
         equationOfState  { type shallowWater; rhoW 1000; }
         dissipation      { type none; }  // [none]
+        bed              { type flat; }  // [flat] shallow water: plane,
+                                         // raster, triSurface (sphBed)
         periodic         { y 1; }        // direction: length or (min max)
     \endverbatim
 
@@ -66,6 +69,7 @@ SourceFiles
 #include "sphInteractions.H"
 #include "equationOfState.H"
 #include "sphDissipation.H"
+#include "sphBed.H"
 #include "sphWalls.H"
 #include "contactBarrier.H"
 #include "neighbourSearch.H"
@@ -163,6 +167,7 @@ private:
         autoPtr<sphInteractions> interactions_;
         autoPtr<equationOfState> eos_;
         autoPtr<sphDissipation> dissipation_;
+        autoPtr<sphBed> bed_;
         sphWalls walls_;
 
         //- Density controls
@@ -180,6 +185,12 @@ private:
         //- Gravity (constant/g) and its part in the directions of motion
         vector g_;
         vector bodyForce_;
+
+        //- The magnitude of gravity (of the bed's potential m g b)
+        scalar gBed_;
+
+        //- grad b at the local particles, for the bed force of the step
+        vectorField bedGradient_;
 
         //- Periodic directions
         periodicBox periodic_;
@@ -272,6 +283,10 @@ private:
             //- then the equation of state
             void solveDensity();
 
+            //- The bed at the particles, b(x_I) and grad b, and the free
+            //- surface eta_I = b_I + depth_I (shallow water)
+            void evaluateBed();
+
             //- Accelerations and density rates from the current state; U
             //- is the velocity for the dissipation and the density rate
             void computeAccelerations(const vectorField& U);
@@ -315,6 +330,7 @@ public:
             const sphInteractions& interactions() const { return *interactions_; }
             const equationOfState& eos() const { return *eos_; }
             const sphDissipation& dissipation() const { return *dissipation_; }
+            const sphBed& bed() const { return *bed_; }
             const sphWalls& walls() const { return walls_; }
             const contactBarrier& barrier() const { return barrier_; }
             const periodicBox& periodic() const { return periodic_; }
@@ -385,7 +401,8 @@ public:
         // Totals and diagnostics
 
             //- Totals of mass, momentum, angular momentum (about the origin)
-            //- and energies at the step
+            //- and energies at the step; the potential energy holds the
+            //- body force's and the bed's, sum m_I g b(x_I)
             totals computeTotals() const;
 
             //- Total internal energy sum m pi(rho) of the current state,

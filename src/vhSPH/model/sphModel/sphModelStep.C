@@ -415,8 +415,32 @@ void Foam::sphModel::solveDensity()
 }
 
 
+void Foam::sphModel::evaluateBed()
+{
+    const label n = cloud_.nLocal();
+    if (!bed_->flat())
+    {
+        bedGradient_.setSize(n);
+        bed_->values(cloud_.position, n, cloud_.bedElevation, bedGradient_);
+    }
+    if (eos_->isShallowWater())
+    {
+        // eta = b + depth, depth = rho/rhoW (63)
+        const scalar rhoW = eos_->referenceDensity();
+        scalarField& eta = cloud_.freeSurface;
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
+        {
+            eta[i] = cloud_.bedElevation[i] + cloud_.density[i]/rhoW;
+        }
+    }
+}
+
+
 void Foam::sphModel::computeAccelerations(const vectorField& U)
 {
+    evaluateBed();
+
     // A pair viscosity goes in the loop of the internal forces
     const pairViscosity pairVisc = dissipation_->pairViscosityCoeffs();
     const scalar pairPower = interactions_->internalForces
@@ -443,6 +467,18 @@ void Foam::sphModel::computeAccelerations(const vectorField& U)
         forAll(a, i)
         {
             a[i] += bodyForce_;
+        }
+    }
+
+    // The bed: the potential sum m_I g b(x_I) gives F_I = -m_I g grad b
+    if (!bed_->flat())
+    {
+        vectorField& a = cloud_.acceleration;
+        const label n = cloud_.nLocal();
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
+        {
+            a[i] -= gBed_*inPlane(bedGradient_[i]);
         }
     }
 }

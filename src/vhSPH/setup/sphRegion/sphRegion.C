@@ -21,23 +21,37 @@ namespace Foam
 namespace
 {
 
-//- rho, or rhoW times depth (exactly one of them)
+//- rho, rhoW times depth, or (shallow water over a bed) the free-surface
+//- elevation eta: exactly one of them.  Returns rho or eta
 Foam::scalar readDensity
 (
     const Foam::word& name,
     const Foam::dictionary& dict,
-    const Foam::scalar rhoW
+    const Foam::scalar rhoW,
+    bool& fromEta
 )
 {
     using namespace Foam;
     const bool hasRho = dict.found("rho", keyType::LITERAL);
     const bool hasDepth = rhoW > 0 && dict.found("depth", keyType::LITERAL);
-    if (hasRho == hasDepth)
+    const bool hasEta = rhoW > 0 && dict.found("eta", keyType::LITERAL);
+    if (label(hasRho) + label(hasDepth) + label(hasEta) != 1)
     {
         FatalIOErrorInFunction(dict)
             << "Region " << name << " in " << dict.name() << " needs "
-            << (rhoW > 0 ? "one of 'depth' or 'rho'" : "'rho'")
-            << (hasRho ? " (not both)" : "") << nl << exit(FatalIOError);
+            << (rhoW > 0 ? "one of 'depth', 'eta' or 'rho'" : "'rho'")
+            << (hasRho || hasDepth || hasEta ? " (not more)" : "") << nl
+            << exit(FatalIOError);
+    }
+    fromEta = hasEta;
+    if (hasEta)
+    {
+        const scalar eta = dict.get<scalar>("eta");
+        if (!std::isfinite(eta))
+        {
+            sphDict::badValue(dict, "eta", "a finite elevation", Foam::name(eta));
+        }
+        return eta;
     }
     return
         hasRho
@@ -61,15 +75,19 @@ Foam::sphRegion::sphRegion
 :
     name_(name),
     dim_(dim),
+    rhoW_(rhoW),
     rho_(0),
+    eta_(0),
+    fromEta_(false),
     U_(Zero)
 {
     wordList keys({"type", "U", "rho"});
-    if (rhoW > 0) keys.append("depth");
+    if (rhoW > 0) keys.append(wordList({"depth", "eta"}));
     keys.append(ownKeywords);
     sphDict::checkKeywords(dict, keys);
 
-    rho_ = readDensity(name, dict, rhoW);
+    const scalar value = readDensity(name, dict, rhoW, fromEta_);
+    (fromEta_ ? eta_ : rho_) = value;
     U_ = dict.getOrDefault<vector>("U", Zero);
 }
 

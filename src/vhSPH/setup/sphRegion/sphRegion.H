@@ -14,7 +14,9 @@ Description
       - annulus   centre, innerRadius, outerRadius (2-D)
       - polygon   points (2-D, closed)
     Every region gives the density of its particles, as rho or (shallow
-    water) depth, and optionally their velocity U.
+    water) depth, or as the elevation eta of the free surface over the bed
+    (depth = eta - b(x); no particle where the bed is at or above eta), and
+    optionally their velocity U.
 
 SourceFiles
     sphRegion.C
@@ -51,8 +53,15 @@ protected:
         //- Number of space dimensions
         const label dim_;
 
+        //- Water density of shallow water (0 otherwise)
+        const scalar rhoW_;
+
         //- Density of the particles (rho, or rhoW times the depth)
         scalar rho_;
+
+        //- Or the free-surface elevation over the bed
+        scalar eta_;
+        bool fromEta_;
 
         //- Velocity of the particles
         vector U_;
@@ -91,6 +100,7 @@ public:
 
         //- The common entries, after a check that dict holds only them and
         //- the type's own keywords; rhoW > 0 (shallow water) allows depth
+        //- and eta
         sphRegion
         (
             const word& name,
@@ -123,9 +133,23 @@ public:
             return name_;
         }
 
-        scalar rho() const
+        //- Whether the density follows the bed (eta given)
+        bool fromEta() const
         {
-            return rho_;
+            return fromEta_;
+        }
+
+        //- The density of a particle where the bed is at elevation b:
+        //- rho, or rhoW (eta - b) (not positive: no particle there)
+        scalar rho(const scalar b) const
+        {
+            return fromEta_ ? rhoW_*(eta_ - b) : rho_;
+        }
+
+        //- The free-surface elevation (fromEta)
+        scalar eta() const
+        {
+            return eta_;
         }
 
         const vector& U() const

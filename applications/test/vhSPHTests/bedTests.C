@@ -1,0 +1,617 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Description
+    The bed of shallow water (sphBed): the Catmull-Rom interpolant
+    reproduces planes and quadratics to round-off and converges at order 3
+    (its gradient at order 2) on a smooth bed; its gradient is the
+    derivative of its values and continuous across the cells; the ESRI
+    grid (corner and centre), the x y b point list and a triangulated
+    surface of the same nodes give the same bed; the forces with a bed are
+    the exact gradient of the energy, internal plus the bed's potential
+    sum m g b (central differences, 1-D and 2-D, variable and constant h,
+    with a mirror wall); the energy budget closes with the drift second
+    order in dt; and the wrong uses of a bed are fatal.
+
+\*---------------------------------------------------------------------------*/
+
+#include "modelHelpers.H"
+#include "bedGrid.H"
+#include "sphBed.H"
+#include "OFstream.H"
+#include "OSspecific.H"
+#include <functional>
+
+using namespace Foam;
+using namespace vhSPHTest;
+
+namespace
+{
+
+typedef std::function<scalar(scalar, scalar)> bedFunction;
+
+//- A smooth bed and its gradient
+scalar smoothBed(const scalar x, const scalar y)
+{
+    return 0.5 + 0.1*std::sin(2*x)*std::cos(3*y);
+}
+
+vector smoothBedGradient(const scalar x, const scalar y)
+{
+    return vector
+    (
+        0.2*std::cos(2*x)*std::cos(3*y), -0.3*std::sin(2*x)*std::sin(3*y), 0
+    );
+}
+
+
+//- The grid of f's values at x0 + i d, y0 + j d
+bedGrid gridOf
+(
+    const bedFunction& f,
+    const scalar x0,
+    const scalar y0,
+    const scalar d,
+    const label nx,
+    const label ny
+)
+{
+    scalarField v(nx*ny);
+    for (label j = 0; j < ny; ++j)
+    {
+        for (label i = 0; i < nx; ++i)
+        {
+            v[i + j*nx] = f(x0 + i*d, y0 + j*d);
+        }
+    }
+    const boundBox cover
+    (
+        point(x0, y0, -VGREAT), point(x0 + (nx - 1)*d, y0 + (ny - 1)*d, VGREAT)
+    );
+    return bedGrid(x0, y0, d, d, nx, ny, v, cover);
+}
+
+
+//- A folder for the test's files
+fileName testDir()
+{
+    const fileName d("/tmp/vhSPHTests-bed-" + Foam::name(label(pid())));
+    mkDir(d);
+    return d;
+}
+
+
+//- f on nc x nr nodes of spacing d from (x0, y0), as an ESRI ASCII grid
+//- with its corner or its first centre in the header
+void writeEsri
+(
+    const fileName& file,
+    const bedFunction& f,
+    const label nc,
+    const label nr,
+    const scalar x0,
+    const scalar y0,
+    const scalar d,
+    const bool corner
+)
+{
+    OFstream os(file);
+    os.precision(17);
+    os  << "ncols " << nc << nl << "NROWS " << nr << nl
+        << (corner ? "xllcorner " : "xllcenter ") << (corner ? x0 - 0.5*d : x0) << nl
+        << (corner ? "yllcorner " : "yllcenter ") << (corner ? y0 - 0.5*d : y0) << nl
+        << "cellsize " << d << nl << "NODATA_value -9999" << nl;
+    for (label r = 0; r < nr; ++r)
+    {
+        const label j = nr - 1 - r;     // the northernmost row first
+        for (label i = 0; i < nc; ++i)
+        {
+            os << (i ? " " : "") << f(x0 + i*d, y0 + j*d);
+        }
+        os << nl;
+    }
+}
+
+
+//- The same nodes as x y b lines, in a shuffled order with comments
+void writeXyz
+(
+    const fileName& file,
+    const bedFunction& f,
+    const label nc,
+    const label nr,
+    const scalar x0,
+    const scalar y0,
+    const scalar d
+)
+{
+    labelList order(identity(nc*nr));
+    Random rnd(7);
+    forAll(order, k)
+    {
+        std::swap(order[k], order[k + rnd.position<label>(0, order.size() - 1 - k)]);
+    }
+    OFstream os(file);
+    os.precision(17);
+    os  << "# x y b" << nl;
+    for (const label k : order)
+    {
+        const scalar x = x0 + (k % nc)*d, y = y0 + (k/nc)*d;
+        os  << x << ", " << y << "  " << f(x, y) << nl;
+    }
+}
+
+
+//- The same nodes as an ASCII STL surface (two triangles a cell)
+void writeStl
+(
+    const fileName& file,
+    const bedFunction& f,
+    const label nc,
+    const label nr,
+    const scalar x0,
+    const scalar y0,
+    const scalar d
+)
+{
+    OFstream os(file);
+    os.precision(17);
+    auto vtx = [&](const label i, const label j)
+    {
+        const scalar x = x0 + i*d, y = y0 + j*d;
+        os << "      vertex " << x << ' ' << y << ' ' << f(x, y) << nl;
+    };
+    auto tri = [&](label i0, label j0, label i1, label j1, label i2, label j2)
+    {
+        os << "  facet normal 0 0 1" << nl << "    outer loop" << nl;
+        vtx(i0, j0); vtx(i1, j1); vtx(i2, j2);
+        os << "    endloop" << nl << "  endfacet" << nl;
+    };
+    os << "solid bed" << nl;
+    for (label j = 0; j + 1 < nr; ++j)
+    {
+        for (label i = 0; i + 1 < nc; ++i)
+        {
+            tri(i, j, i + 1, j, i + 1, j + 1);
+            tri(i, j, i + 1, j + 1, i, j + 1);
+        }
+    }
+    os << "endsolid bed" << nl;
+}
+
+
+//- Largest |FD - T| over max |T|, T = -m a (gravity normal to the plane
+//- of motion), FD the central difference of internal + potential + wall
+//- contact energy
+scalar forceEnergyMismatch
+(
+    testModel& tm,
+    const labelList& probe,
+    const scalar delta
+)
+{
+    sphModel& model = tm();
+    sphCloud& cloud = tm.cloud();
+    const label dim = model.dim();
+
+    auto energy = [&]()
+    {
+        const sphModel::totals t = model.computeTotals();
+        return t.internal + t.potential + t.wallContact;
+    };
+
+    const scalarField guess(cloud.density);
+    model.initialise();
+    const vectorField T(-cloud.mass*cloud.acceleration);
+    scalar maxT = 0;
+    forAll(T, i) maxT = max(maxT, mag(T[i]));
+
+    scalar worst = 0;
+    for (const label i : probe)
+    {
+        for (label k = 0; k < dim; ++k)
+        {
+            scalar e[2];
+            for (label s = 0; s < 2; ++s)
+            {
+                cloud.density = guess;
+                const point saved = cloud.position[i];
+                cloud.position[i][k] += (s == 0 ? delta : -delta);
+                model.initialise();
+                e[s] = energy();
+                cloud.position[i] = saved;
+            }
+            const scalar fd = (e[0] - e[1])/(2*delta);
+            worst = max(worst, mag(fd - T[i][k])/maxT);
+            INFO("particle " << i << " dir " << k << " T " << T[i][k] << " FD " << fd);
+            CHECK(mag(fd - T[i][k]) < 1e-6*maxT);
+        }
+    }
+    cloud.density = guess;
+    model.initialise();
+    return worst;
+}
+
+
+std::string swProps
+(
+    const label dim,
+    const word& hMode,
+    const std::string& bed,
+    const std::string& extra = ""
+)
+{
+    return
+        "nDimensions " + std::to_string(dim) + "; kernel cubicSpline;"
+        " smoothingLength " + hMode + "; hRatio 1.3;"
+        " density { tolerance 1e-15; maxIterations 60; }"
+        " equationOfState { type shallowWater; rhoW 1000; }"
+        " bed { " + bed + " }" + extra;
+}
+
+} // End anonymous namespace
+
+
+TEST_CASE("the bed interpolant reproduces quadratics and converges at order 3, its gradient at order 2", "[bed]")
+{
+    Random rnd(11);
+    const scalar x0 = -0.3, y0 = 0.2, d = 0.13;
+    const label nx = 9, ny = 7;
+
+    // Planes and the quadratics of the tensor product, to round-off, in
+    // the cells next to the edges and half a cell beyond the end nodes
+    const std::vector<std::pair<bedFunction, std::function<vector(scalar, scalar)>>> exact
+    ({
+        {
+            [](scalar x, scalar y) { return 0.3 + 0.2*x - 0.7*y; },
+            [](scalar x, scalar y) { return vector(0.2, -0.7, 0); }
+        },
+        {
+            [](scalar x, scalar y) { return x*x - 2*y*y + 0.5*x*y - x; },
+            [](scalar x, scalar y) { return vector(2*x + 0.5*y - 1, -4*y + 0.5*x, 0); }
+        }
+    });
+    for (const auto& fg : exact)
+    {
+        const bedGrid grid(gridOf(fg.first, x0, y0, d, nx, ny));
+        scalar worstB = 0, worstG = 0;
+        for (label s = 0; s < 500; ++s)
+        {
+            const scalar x = x0 + (-0.5 + (nx)*rnd.sample01<scalar>())*d;
+            const scalar y = y0 + (-0.5 + (ny)*rnd.sample01<scalar>())*d;
+            vector g;
+            const scalar b = grid.value(point(x, y, 7), g);
+            worstB = max(worstB, mag(b - fg.first(x, y)));
+            worstG = max(worstG, mag(g - fg.second(x, y)));
+        }
+        WARN("plane / quadratic on a 9 x 7 grid: max |b - exact| " << worstB
+            << ", max |grad b - exact| " << worstG);
+        CHECK(worstB < 1e-13);
+        CHECK(worstG < 1e-12);
+    }
+
+    // A smooth bed on [0, 1]^2 at three spacings
+    scalar eB[3], eG[3];
+    for (label level = 0; level < 3; ++level)
+    {
+        const label n = 10*(1 << level) + 1;
+        const scalar h = 1.0/(n - 1);
+        const bedGrid grid(gridOf(smoothBed, 0, 0, h, n, n));
+        Random r2(5);
+        eB[level] = eG[level] = 0;
+        for (label s = 0; s < 4000; ++s)
+        {
+            const scalar x = r2.sample01<scalar>(), y = r2.sample01<scalar>();
+            vector g;
+            const scalar b = grid.value(point(x, y, 0), g);
+            eB[level] = max(eB[level], mag(b - smoothBed(x, y)));
+            eG[level] = max(eG[level], mag(g - smoothBedGradient(x, y)));
+        }
+    }
+    const scalar pB1 = std::log2(eB[0]/eB[1]), pB2 = std::log2(eB[1]/eB[2]);
+    const scalar pG1 = std::log2(eG[0]/eG[1]), pG2 = std::log2(eG[1]/eG[2]);
+    WARN("smooth bed 0.5 + 0.1 sin 2x cos 3y at spacing 0.1, 0.05, 0.025: max error of b "
+        << eB[0] << ", " << eB[1] << ", " << eB[2] << " (orders " << pB1 << ", " << pB2
+        << "); of grad b " << eG[0] << ", " << eG[1] << ", " << eG[2]
+        << " (orders " << pG1 << ", " << pG2 << ")");
+    CHECK(pB1 > 2.7);
+    CHECK(pB2 > 2.7);
+    CHECK(pG1 > 1.7);
+    CHECK(pG2 > 1.7);
+}
+
+
+TEST_CASE("the bed gradient is the derivative of its values and continuous", "[bed]")
+{
+    const bedGrid grid(gridOf(smoothBed, 0, 0, 0.1, 11, 11));
+    Random rnd(3);
+    scalar worstFD = 0, worstJump = 0, maxG = 0;
+    const scalar eps = 1e-7;
+    for (label s = 0; s < 1000; ++s)
+    {
+        const point p(rnd.sample01<scalar>(), rnd.sample01<scalar>(), 0);
+        vector g;
+        grid.value(p, g);
+        maxG = max(maxG, mag(g));
+        for (direction k = 0; k < 2; ++k)
+        {
+            point a(p), b(p);
+            a[k] += eps;
+            b[k] -= eps;
+            worstFD = max(worstFD, mag((grid.value(a) - grid.value(b))/(2*eps) - g[k]));
+        }
+    }
+    // across the cell lines x = 0.1 i (y = 0.1 j): the one-sided gradients
+    for (label i = 1; i < 10; ++i)
+    {
+        for (label s = 0; s < 20; ++s)
+        {
+            const scalar t = rnd.sample01<scalar>();
+            for (direction k = 0; k < 2; ++k)
+            {
+                point a(t, t, 0), b(t, t, 0);
+                a[k] = 0.1*i + 1e-12;
+                b[k] = 0.1*i - 1e-12;
+                vector ga, gb;
+                grid.value(a, ga);
+                grid.value(b, gb);
+                worstJump = max(worstJump, mag(ga - gb));
+            }
+        }
+    }
+    WARN("bed gradient against central differences of b (step 1e-7): max error "
+        << worstFD << " of max |grad b| " << maxG << "; largest jump across cell"
+        " lines " << worstJump);
+    // (a step across a cell line meets the jump of the second derivative)
+    CHECK(worstFD < 1e-7*maxG);
+    CHECK(worstJump < 1e-9*maxG);
+}
+
+
+TEST_CASE("ESRI grids, point lists and surfaces of the same nodes give the same bed", "[bed]")
+{
+    const fileName dir(testDir());
+    const label nc = 12, nr = 8;
+    const scalar x0 = -0.05, y0 = 0.1, d = 0.1;
+    writeEsri(dir/"corner.asc", smoothBed, nc, nr, x0, y0, d, true);
+    writeEsri(dir/"centre.asc", smoothBed, nc, nr, x0, y0, d, false);
+    writeXyz(dir/"points.xyz", smoothBed, nc, nr, x0, y0, d);
+    mkDir(dir/"constant"/"triSurface");
+    writeStl(dir/"bed.stl", smoothBed, nc, nr, x0, y0, d);
+
+    // The domain: the nodes (the surface is sampled on them)
+    const boundBox domain
+    (
+        point(x0, y0, -1), point(x0 + (nc - 1)*d, y0 + (nr - 1)*d, 1)
+    );
+    PtrList<sphBed> beds;
+    for
+    (
+        const std::string& b :
+        {
+            "type raster; file \"" + dir + "/corner.asc\";",
+            "type raster; file \"" + dir + "/centre.asc\";",
+            "type raster; file \"" + dir + "/points.xyz\";",
+            "type triSurface; file \"" + dir + "/bed.stl\"; cellSize 0.1;"
+        }
+    )
+    {
+        const dictionary props(makeDict("bed { " + b + " }"));
+        try
+        {
+            beds.append(sphBed::New(props, 2, domain).ptr());
+        }
+        catch (const Foam::error& e)
+        {
+            FAIL(b << ": " << e.message().c_str());
+        }
+        INFO(beds.last().description().c_str());
+        CHECK_NOTHROW(beds.last().checkCovers(domain));
+    }
+    const bedGrid reference(gridOf(smoothBed, x0, y0, d, nc, nr));
+    Random rnd(17);
+    List<point> pts(300);
+    for (point& p : pts)
+    {
+        p = point
+        (
+            x0 + (nc - 1)*d*rnd.sample01<scalar>(),
+            y0 + (nr - 1)*d*rnd.sample01<scalar>(),
+            0
+        );
+    }
+    scalarField bRef(pts.size());
+    forAll(pts, i) bRef[i] = reference.value(pts[i]);
+    scalarField worst(beds.size(), Zero);
+    forAll(beds, k)
+    {
+        scalarField b(pts.size());
+        vectorField g(pts.size());
+        beds[k].values(pts, pts.size(), b, g);
+        worst[k] = max(mag(b - bRef));
+    }
+    WARN("ESRI corner, ESRI centre, xyz and STL beds against the grid of the"
+        " same nodes: max |b - b_ref| " << worst[0] << ", " << worst[1] << ", "
+        << worst[2] << ", " << worst[3]);
+    CHECK(worst[0] < 1e-14);
+    CHECK(worst[1] < 1e-14);
+    CHECK(worst[2] < 1e-14);
+    CHECK(worst[3] < 1e-7);     // STL: single precision
+    rmDir(dir);
+}
+
+
+TEST_CASE("forces with a bed are the exact gradient of the energy", "[bed][forces]")
+{
+    const fileName dir(testDir());
+    const scalar dx = 0.1;
+    // The bed over [-1, 2] x [-1, 2], smooth and with a sharper bump
+    const bedFunction bump = [](scalar x, scalar y)
+    {
+        return 0.3*std::exp(-20*(sqr(x - 0.5) + sqr(y - 0.5))) + 0.1*x;
+    };
+    writeEsri(dir/"bump.asc", bump, 61, 61, -1, -1, 0.05, true);
+    writeEsri(dir/"line.asc", bump, 61, 1, -1, 0.5, 0.05, false);
+    writeStl(dir/"bump.stl", bump, 61, 61, -1, -1, 0.05);
+    const boundBox bounds(point(-1, -1, -1), point(2, 2, 1));
+
+    for (const word& hMode : {word("variable"), word("constant")})
+    {
+        SECTION("1-D raster, " + hMode)
+        {
+            testModel tm
+            (
+                swProps(1, hMode, "type raster; file \"" + dir + "/line.asc\";"),
+                "left { type plane; point (0 0 0); normal (1 0 0); boundary mirror; }",
+                vector(0, 0, -9.81), bounds
+            );
+            fillLattice(tm.cloud(), 1, labelVector(30, 1, 1), dx, 800, 0.2);
+            const scalar err =
+                forceEnergyMismatch(tm, labelList({0, 1, 2, 7, 15, 29}), 1e-4*dx);
+            WARN("1-D raster bed, mirror wall, " << hMode
+                << ": max |FD - T|/max|T| = " << err);
+        }
+        for
+        (
+            const std::string& bed :
+            {
+                std::string("type raster; file \"" + dir + "/bump.asc\";"),
+                std::string("type triSurface; file \"" + dir + "/bump.stl\"; cellSize 0.02;"),
+                std::string("type plane; gradient (0.1 -0.2 0); elevation 0.3;")
+            }
+        )
+        {
+            SECTION("2-D " + bed + ", " + hMode)
+            {
+                testModel tm
+                (
+                    swProps(2, hMode, bed),
+                    "left { type plane; point (0 0 0); normal (1 0 0); boundary mirror; }",
+                    vector(0, 0, -9.81), bounds
+                );
+                fillLattice(tm.cloud(), 2, labelVector(10, 10, 1), dx, 1000, 0.15);
+                const scalar err =
+                    forceEnergyMismatch(tm, labelList({0, 5, 44, 55, 90, 99}), 1e-4*dx);
+                const sphModel::totals t = tm().computeTotals();
+                INFO("bed potential energy " << t.potential);
+                CHECK(mag(t.potential) > 0);
+                WARN("2-D " << tm().bed().type() << " bed, mirror wall, " << hMode
+                    << ": max |FD - T|/max|T| = " << err);
+            }
+        }
+    }
+    rmDir(dir);
+}
+
+
+TEST_CASE("the energy budget closes over a bed: drift second order in the time step", "[bed][conservation]")
+{
+    // Water of uniform depth over a slope, and over a hump of a raster, in
+    // a 1-D basin between mirror walls: it sloshes, trading the bed's
+    // potential energy for kinetic energy
+    const fileName dir(testDir());
+    const bedFunction hump = [](scalar x, scalar y)
+    {
+        return 0.2*std::exp(-10*sqr(x - 0.7));
+    };
+    writeEsri(dir/"hump.asc", hump, 45, 1, -0.1, 0, 0.05, false);
+    auto drift = [](const std::string& bed, const scalar co, scalar& potentialChange)
+    {
+        testModel tm
+        (
+            swProps(1, "variable", bed),
+            "left { type plane; point (0 0 0); normal (1 0 0); boundary mirror; }"
+            " right { type plane; point (2 0 0); normal (-1 0 0); boundary mirror; }",
+            vector(0, 0, -9.81),
+            boundBox(point(-0.1, -1, -1), point(2.1, 1, 1))
+        );
+        fillLattice(tm.cloud(), 1, labelVector(80, 1, 1), 0.025, 500);
+        tm().initialise();
+        const sphModel::totals t0 = tm().computeTotals();
+        const scalar dt = tm().stableDeltaT(co);
+        scalar worst = 0, t = 0;
+        potentialChange = 0;
+        while (t < 0.5 - 1e-12)
+        {
+            tm().step(dt);
+            t += dt;
+            const sphModel::totals tn = tm().computeTotals();
+            worst = max(worst, mag(tn.energy() - t0.energy()));
+            potentialChange = max(potentialChange, mag(tn.potential - t0.potential));
+        }
+        return worst;
+    };
+    for
+    (
+        const std::string& bed :
+        {
+            std::string("type plane; gradient (0.05 0 0);"),
+            std::string("type raster; file \"" + dir + "/hump.asc\";")
+        }
+    )
+    {
+        scalar p0, p1, p2;
+        const scalar e0 = drift(bed, 0.3, p0);
+        const scalar e1 = drift(bed, 0.15, p1);
+        const scalar e2 = drift(bed, 0.075, p2);
+        WARN("1-D basin, bed " << bed.c_str() << ", 0.5 s: largest |E - E0| at"
+            " maxCo 0.3, 0.15, 0.075 (fixed steps): " << e0 << ", " << e1 << ", "
+            << e2 << " (orders " << std::log2(e0/e1) << ", " << std::log2(e1/e2)
+            << "), against the largest change of the bed's potential energy "
+            << p0);
+        CHECK(e0 < 1e-3*p0);
+        CHECK(std::log2(e0/e1) > 1.7);
+        CHECK(std::log2(e1/e2) > 1.7);
+    }
+    rmDir(dir);
+}
+
+
+TEST_CASE("a bed is for shallow water in 1-D or 2-D, over the whole domain", "[bed][input]")
+{
+    const boundBox bounds(point(0, 0, 0), point(1, 1, 1));
+    const std::string plane("type plane; gradient (0.1 0 0);");
+    // another equation of state
+    CHECK_THROWS
+    (
+        testModel
+        (
+            "nDimensions 2; equationOfState { type tait; rho0 1000; c0 10; gamma 7; }"
+            " bed { " + plane + " }"
+        )
+    );
+    // an unknown type, an unknown keyword, a missing gradient
+    CHECK_THROWS(testModel(swProps(2, "variable", "type hill;")));
+    CHECK_THROWS(testModel(swProps(2, "variable", plane + " slope 1;")));
+    CHECK_THROWS(testModel(swProps(2, "variable", "type plane;")));
+    // a raster file that is not there
+    CHECK_THROWS(testModel(swProps(2, "variable", "type raster; file \"/nonexistent/bed.asc\";")));
+
+    // a grid smaller than the domain
+    const fileName dir(testDir());
+    writeEsri(dir/"small.asc", smoothBed, 5, 5, 0, 0, 0.1, true);
+    CHECK_THROWS
+    (
+        testModel
+        (
+            swProps(2, "variable", "type raster; file \"" + dir + "/small.asc\";"),
+            "", vector(0, 0, -9.81), bounds
+        )
+    );
+    // and one that covers it (cells of 0.1 from -0.05 to 1.05)
+    writeEsri(dir/"large.asc", smoothBed, 11, 11, 0, 0, 0.1, true);
+    CHECK_NOTHROW
+    (
+        testModel
+        (
+            swProps(2, "variable", "type raster; file \"" + dir + "/large.asc\";"),
+            "", vector(0, 0, -9.81), bounds
+        )
+    );
+    rmDir(dir);
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,132 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+\*---------------------------------------------------------------------------*/
+
+#include "bedGrid.H"
+#include "error.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- The value beyond the end of a line of n nodes f[0], f[s], f[2s], ...
+//- (stride s) before f[0]: Keys' 3 f0 - 3 f1 + f2 (n >= 3), linear (n = 2)
+Foam::scalar beyond(const Foam::scalar* f, const Foam::label s, const Foam::label n)
+{
+    return n >= 3 ? 3*f[0] - 3*f[s] + f[2*s] : 2*f[0] - f[s];
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::bedGrid::bedGrid()
+:
+    x0_(0),
+    y0_(0),
+    dx_(1),
+    dy_(1),
+    nx_(2),
+    ny_(2),
+    padded_(16, Zero),
+    coverage_()
+{}
+
+
+Foam::bedGrid::bedGrid
+(
+    const scalar x0,
+    const scalar y0,
+    const scalar dx,
+    const scalar dy,
+    const label nx,
+    const label ny,
+    const scalarField& values,
+    const boundBox& coverage
+)
+:
+    x0_(nx > 1 ? x0 : 0),
+    y0_(ny > 1 ? y0 : 0),
+    // one node in a direction: doubled, and a spacing so long that every
+    // point is at the first node (b constant along it)
+    dx_(nx > 1 ? dx : VGREAT),
+    dy_(ny > 1 ? dy : VGREAT),
+    nx_(max(nx, label(2))),
+    ny_(max(ny, label(2))),
+    padded_((nx_ + 2)*(ny_ + 2), Zero),
+    coverage_(coverage)
+{
+    if (nx < 1 || ny < 1 || values.size() != nx*ny || !(dx_ > 0) || !(dy_ > 0))
+    {
+        FatalErrorInFunction
+            << "A bed grid of " << nx << " x " << ny << " nodes, spacing "
+            << dx << " x " << dy << ", with " << values.size() << " values"
+            << nl << exit(FatalError);
+    }
+
+    // The nodes (a single row or column twice)
+    const label stride = nx_ + 2;
+    for (label j = 0; j < ny_; ++j)
+    {
+        for (label i = 0; i < nx_; ++i)
+        {
+            padded_[(i + 1) + (j + 1)*stride] =
+                values[min(i, nx - 1) + min(j, ny - 1)*nx];
+        }
+    }
+
+    // Boundary nodes: along x in every node row, then along y in every
+    // column, the boundary columns included (so the corners are the tensor
+    // product's)
+    for (label j = 1; j <= ny_; ++j)
+    {
+        scalar* r = padded_.data() + j*stride;
+        r[0] = beyond(r + 1, 1, nx_);
+        r[nx_ + 1] = beyond(r + nx_, -1, nx_);
+    }
+    for (label i = 0; i < stride; ++i)
+    {
+        scalar* c = padded_.data() + i;
+        c[0] = beyond(c + stride, stride, ny_);
+        c[(ny_ + 1)*stride] = beyond(c + ny_*stride, -stride, ny_);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::bedGrid::minValue() const
+{
+    scalar m = VGREAT;
+    const label stride = nx_ + 2;
+    for (label j = 1; j <= ny_; ++j)
+    {
+        for (label i = 1; i <= nx_; ++i)
+        {
+            m = min(m, padded_[i + j*stride]);
+        }
+    }
+    return m;
+}
+
+
+Foam::scalar Foam::bedGrid::maxValue() const
+{
+    scalar m = -VGREAT;
+    const label stride = nx_ + 2;
+    for (label j = 1; j <= ny_; ++j)
+    {
+        for (label i = 1; i <= nx_; ++i)
+        {
+            m = max(m, padded_[i + j*stride]);
+        }
+    }
+    return m;
+}
+
+
+// ************************************************************************* //
