@@ -711,6 +711,83 @@ badRun "sphSetParticles, sphWalls: type plain" sphSetParticles sphWalls plain
 
 
 #------------------------------------------------------------------------------
+# The mistakes of a user's own case (issue 13): times, particles on walls,
+# walls that do not close, clouds too large or too small, reruns over old
+# results, an unstable fixed step
+
+newMistake "$b1"; setEntry "$ctrl" endTime -0.01
+badRun "controlDict: endTime before startTime" vhSPHFoam controlDict endTime
+
+newMistake "$b1"; p="$cloud/positions"; sed -i "$(particleLine "$p" 0)s/.*/(0.0001 0 0) 1/" "$p"
+badRun "cloud: a particle on the symmetry plane" vhSPHFoam "lagrangian/water/positions" "wall 'back'"
+
+newMistake "$b1"; setEntry "$ctrl" adjustTimeStep no; setEntry "$ctrl" deltaT 0.0025
+badRun "controlDict: fixed deltaT 4 times the stable step" vhSPHFoam controlDict "deltaT.*(stable|Courant)"
+
+newMistake "$b1"; sed -i 's/^400$/2000000000/' "$cloud/positions"
+badRun "cloud: 2e9 particles (more than the memory)" vhSPHFoam "lagrangian/water/positions" "memory"
+
+newMistake "$b1"; rm "$cloud"/*
+printf '\n1\n(\n(1 0 0) 1\n)\n' | cloudFile positions "Cloud<passiveParticle>"
+echo "1(0.005)" | cloudFile mass scalarField
+echo "1(1)" | cloudFile depth scalarField
+echo "1((0 0 0))" | cloudFile U vectorField
+badRun "cloud: one particle" vhSPHFoam "lagrangian/water" "neighbour"
+
+newMistake "$b2"; walls << 'WALLS'
+bank { type polyline; points ((-4 -4.5 0) (4 -4.5 0)); fluid left; }
+WALLS
+badRun "sphWalls (2-D): polyline with open ends inside the mesh (a gap)" vhSPHFoam sphWalls "'bank'.*open end"
+
+newMistake "$b2"; walls << 'WALLS'
+pond { type polygon; points ((-5 -5 0) (5 5 0) (5 -5 0) (-5 5 0)); fluid inside; }
+WALLS
+badRun "sphWalls (2-D): polygon crossing itself" vhSPHFoam sphWalls "points|cross|intersect"
+
+newMistake "$b2"; walls << 'WALLS'
+pond { type polygon; points ((-5 -5 0) (5 -5 0) (5 5 0) (-5 5 0)); fluid inside; boundary mirror; }
+WALLS
+badRun "sphWalls (2-D): polygon boundary mirror (only gamma)" vhSPHFoam sphWalls boundary
+
+newMistake "$b1e"; setEntry "$setd" dx 1e-9
+badRun "sphSetParticlesDict: dx 1e-9 (more sites than the memory)" sphSetParticles sphSetParticlesDict "\bdx\b"
+
+newMistake "$b1"; cp -r "$runDir/good1D/0.005" "$runDir/good1D/0.01" "$c/"
+badRun "sphSetParticles over the results of an earlier run" sphSetParticles controlDict "time director"
+
+# A polygon wall with boundary gamma (the default, written out) is accepted
+good="$runDir/goodGammaPolygon"
+rm -rf "$good"; cp -r "$b2" "$good"
+foamFile "$good/constant/sphWalls" dictionary constant sphWalls << 'WALLS'
+pond { type polygon; points ((-5.1 -5.1 0) (5.1 -5.1 0) (5.1 5.1 0) (-5.1 5.1 0)); fluid inside; boundary gamma; }
+WALLS
+goodRun "polygon wall with boundary gamma" vhSPHFoam "$good" 0.005 0.01
+
+# wallCrossing warn with no barrier: the crossings are counted and named
+good="$runDir/goodCrossings"
+rm -rf "$good"; cp -r "$b2" "$good"
+foamFile "$good/constant/sphWalls" dictionary constant sphWalls << 'WALLS'
+pond { type polygon; points ((-5.1 -5.1 0) (5.1 -5.1 0) (5.1 5.1 0) (-5.1 5.1 0)); fluid inside; }
+WALLS
+setEntry "$good/system/sphSetParticlesDict" regions/pond/U "(3 0 0)"
+(cd "$good" && rm -rf 0/* && sphSetParticles > log.sphSetParticles 2>&1)
+setEntry "$good/constant/sphProperties" wallBarrier 0
+setEntry "$good/constant/sphProperties" checks "{ wallCrossing warn; }"
+setEntry "$good/system/controlDict" endTime 0.2
+setEntry "$good/system/controlDict" writeInterval 0.1
+if goodRun "wallBarrier 0, wallCrossing warn: the run goes on" vhSPHFoam "$good" 0.1 0.2
+then
+    n=$(grep -c "were put back" "$good/log.vhSPHFoam")
+    named=$(grep -c "behind wall 'pond'" "$good/log.vhSPHFoam")
+    if [ "${n:-0}" -gt 0 ] && [ "${named:-0}" -gt 0 ]
+    then
+        pass "wallCrossing warn: crossings reported ($n warnings) and named ($named)"
+    else
+        fail "wallCrossing warn: $n crossing warnings, $named naming the wall"
+    fi
+fi
+
+#------------------------------------------------------------------------------
 
 info "$nMistakes mistakes tried, $nGood good runs"
 

@@ -61,6 +61,8 @@ Description
 #include "particleLattice.H"
 #include "sphCloudIO.H"
 #include "sphRelaxation.H"
+#include "IFstream.H"
+#include <sys/resource.h>
 
 using namespace Foam;
 
@@ -169,6 +171,97 @@ pointField latticeSites
 }
 
 
+//- The lattice sites in the regions' box, about (as a real: a count that
+//- would overflow a label is what this is for), and whether the machine
+//- can hold them: FatalIOError on dx of setDict if not
+void checkSites
+(
+    const dictionary& setDict,
+    const latticeSettings& ls,
+    const boundBox& box,
+    const label dim
+)
+{
+    scalar volume = 1;
+    for (label k = 0; k < dim; ++k)
+    {
+        volume *= box.span()[k] + ls.dx;
+    }
+    const scalar siteVolume =
+        ls.type == particleLattice::type::hexagonal
+      ? 0.5*std::sqrt(3.0)*sqr(ls.dx) : std::pow(ls.dx, dim);
+    const scalar nSites = volume/siteVolume;
+
+    // About 300 bytes a site at the peak (measured: 283 bytes a particle
+    // over 1e6 to 5e6 particles, with the sites and the cloud)
+    const scalar need = 300*nSites;
+    scalar available = GREAT;
+    {
+        IFstream is("/proc/meminfo");
+        string line;
+        while (is.good() && is.getLine(line))
+        {
+            if (line.find("MemAvailable:") == 0)
+            {
+                available = 1024*std::atof(line.substr(13).c_str());
+                break;
+            }
+        }
+        struct rlimit lim;
+        if (getrlimit(RLIMIT_AS, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY)
+        {
+            available = min(available, scalar(lim.rlim_cur));
+        }
+    }
+    if (nSites > 0.5*labelMax || need > available)
+    {
+        FatalIOErrorInFunction(setDict)
+            << "dx " << ls.dx << " in " << setDict.name() << " gives about "
+            << nSites << " lattice sites in the regions' box " << box
+            << ", which need about " << need/1048576.0 << " MiB; "
+            << (nSites > 0.5*labelMax
+              ? "more than a cloud can count (labels of 32 bits)"
+              : (Foam::name(available/1048576.0) + " MiB are available").c_str())
+            << nl << "    Use a larger dx, or smaller regions" << nl
+            << exit(FatalIOError);
+    }
+}
+
+
+//- Time directories of an earlier run besides the start time, which a rerun
+//- of sphSetParticles would leave beside the new cloud (or, with startFrom
+//- latestTime, write the new cloud over): vhSPHFoam would mix them with the
+//- new results.  FatalIOError naming them
+void checkOtherTimes(const Time& runTime)
+{
+    // Any time but the one written to: with startFrom latestTime the start
+    // is the last result, and with startTime 0 the results come after it
+    const word start(runTime.timeName());
+    wordList others;
+    for (const instant& t : runTime.times())
+    {
+        if (t.name() != start && t.name() != runTime.constant())
+        {
+            others.append(t.name());
+        }
+    }
+    if (others.size())
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "The case holds " << others.size() << " time director"
+            << (others.size() == 1 ? "y" : "ies") << " besides the start time "
+            << start << " (startFrom/startTime of "
+            << runTime.controlDict().name() << "), from an earlier run: "
+            << flatOutput(SubList<word>(others, min(others.size(), label(8))))
+            << (others.size() > 8 ? " ..." : "") << nl
+            << "    A new initial cloud in " << start << " would be mixed"
+            << " with old results (or written over one): remove them first"
+            << " (foamListTimes -rm), or copy the case" << nl
+            << exit(FatalIOError);
+    }
+}
+
+
 //- Whether each site lies nearer than clearance to a wall, or behind it
 boolList nearWalls
 (
@@ -249,12 +342,50 @@ int main(int argc, char *argv[])
 
     const dictionary& regionsDict = sphDict::subDict(setDict, "regions");
     const PtrList<sphRegion> regions(readRegions(regionsDict, dim, rhoW));
+    checkOtherTimes(runTime);
+    {
+        boundBox all(regions[0].bounds());
+        for (const sphRegion& r : regions) all.add(r.bounds());
+        checkSites(setDict, ls, all, dim);
+    }
 
     // The sites of the regions, each to the last region holding it, none
-    // near a wall or behind it, nor (for a free-surface elevation eta) where
-    // the bed is at or above eta
+    // near a wall or behind it (and none on a wall whatever wallClearance
+    // says: the solver stops for a particle closer than
+    // sphWalls::minClearance() dx), nor (for a free-surface elevation eta)
+    // where the bed is at or above eta
     const pointField sites(latticeSites(lattice, regions, mesh.bounds(), dim));
-    const boolList nearWall(nearWalls(model.walls(), sites, ls.clearance*ls.dx));
+    const scalar clearance = max(ls.clearance, sphWalls::minClearance());
+    const boolList nearWall(nearWalls(model.walls(), sites, clearance*ls.dx));
+    if (ls.clearance < sphWalls::minClearance())
+    {
+        const boolList nearAsSet
+        (
+            nearWalls(model.walls(), sites, ls.clearance*ls.dx)
+        );
+        label nOnWalls = 0;
+        forAll(sites, s)
+        {
+            if (nearWall[s] && !nearAsSet[s])
+            {
+                bool inRegion = false;
+                for (const sphRegion& r : regions)
+                {
+                    inRegion = inRegion || r.contains(sites[s]);
+                }
+                nOnWalls += inRegion;
+            }
+        }
+        if (nOnWalls)
+        {
+            WarningInFunction
+                << "wallClearance " << ls.clearance << " in "
+                << setDict.objectPath() << " would leave " << nOnWalls
+                << " site(s) on walls, closer than "
+                << sphWalls::minClearance() << " dx: those are left empty"
+                << endl;
+        }
+    }
     scalarField bed(sites.size(), Zero);
     if (!model.bed().flat())
     {
@@ -376,7 +507,7 @@ int main(int argc, char *argv[])
         << sum*sumLattice.siteVolume() << nl;
     if (nRemoved)
     {
-        Info<< "    " << nRemoved << " site(s) within " << ls.clearance
+        Info<< "    " << nRemoved << " site(s) within " << clearance
             << " dx of a wall (or behind it) left empty" << nl;
     }
     forAll(regions, ri)

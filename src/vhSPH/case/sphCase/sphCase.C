@@ -82,6 +82,7 @@ Foam::sphCase::sphCase(Time& runTime, const fvMesh& mesh)
 
 void Foam::sphCase::start()
 {
+    sphRunChecks::checkTimes(runTime_);
     sphCloudIO::removeIncomplete(runTime_.path());
 
     // The start time's directory: OpenFOAM may have written its name with
@@ -103,6 +104,20 @@ void Foam::sphCase::start()
     const scalar depthToDensity =
         model.eos().isShallowWater() ? model.eos().referenceDensity() : 0;
 
+    // The memory the cloud needs, from the count its positions file starts
+    // with, before it is read (a cloud too large for the machine ended
+    // while being read)
+    {
+        const label n = io_.size(timeName);
+        if (returnReduce(n >= 0, orOp<bool>()))
+        {
+            sphRunChecks::checkMemory
+            (
+                model, max(n, label(0)), io_.cloudDir(timeName)/"positions"
+            );
+        }
+    }
+
     const sphCloudIO::contents in = io_.read(timeName, cloud, depthToDensity);
     const label nTotal = returnReduce(in.size, sumOp<label>());
 
@@ -119,7 +134,6 @@ void Foam::sphCase::start()
         model, cells_.findCells(cloud.position),
         io_.cloudDir(runTime_.timeName()), mesh_.bounds(), nTotal
     );
-    sphRunChecks::checkMemory(model, in.size);
 
     dictionary stateDict;
     const bool haveState =
@@ -166,10 +180,31 @@ void Foam::sphCase::start()
             << ", neighbours min " << st.minNeighbours
             << " mean " << st.meanNeighbours
             << " max " << st.maxNeighbours << nl << endl;
+        sphRunChecks::checkNeighbours(model, io_.cloudDir(timeName));
 
         DynamicList<sphRunChecks::fault> faults;
         checks_.checkStep(model, mesh_.bounds(), runTime_.timeName(), faults);
         act(faults);
+    }
+
+    // A fixed step above the stable one, before the first step (the start
+    // is on disk: nothing is written)
+    timeControls_.read();
+    if (!timeControls_.adjustTimeStep())
+    {
+        const scalar maxCo = timeControls_.maxCo();
+        DynamicList<sphRunChecks::fault> faults;
+        if
+        (
+            checks_.unstableDeltaT
+            (
+                model, runTime_.deltaTValue(), model.stableDeltaT(maxCo),
+                maxCo, runTime_.timeName(), faults
+            )
+        )
+        {
+            act(faults);
+        }
     }
 
     Info<< "Memory: " << model.bytesPerParticle() << " bytes per particle, "
@@ -373,6 +408,19 @@ void Foam::sphCase::setDeltaT()
      && checks_.collapsed
         (
             dt, timeControls_.referenceDeltaT(), runTime_.timeName(), faults
+        )
+    )
+    {
+        act(faults);
+    }
+
+    if
+    (
+        !timeControls_.adjustTimeStep()
+     && checks_.unstableDeltaT
+        (
+            *model_, dt, timeControls_.stableDeltaT(), timeControls_.maxCo(),
+            runTime_.timeName(), faults
         )
     )
     {

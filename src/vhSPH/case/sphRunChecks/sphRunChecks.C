@@ -10,6 +10,10 @@
 #include "IFstream.H"
 #include "OStringStream.H"
 #include "mathematicalConstants.H"
+#include "particleRelations.H"
+#include "PstreamReduceOps.H"
+#include "OSspecific.H"
+#include "Time.H"
 #include <sys/resource.h>
 #include <unistd.h>
 #include <cstdlib>
@@ -32,7 +36,9 @@ Foam::sphRunChecks::sphRunChecks(const dictionary& sphProperties)
     densityNotConverged_(action::warn),
     wallCrossing_(action::fatal),
     outsideMesh_(action::fatal),
+    unstableDeltaT_(action::fatal),
     minDeltaTRatio_(1e-4),
+    aboveStableStep_(false),
     wallCrossings_(0),
     maxBehindWall_(0)
 {
@@ -43,7 +49,7 @@ Foam::sphRunChecks::sphRunChecks(const dictionary& sphProperties)
         (
             cd,
             {"nonFinite", "densityNotConverged", "wallCrossing",
-             "outsideMesh", "minDeltaTRatio"}
+             "outsideMesh", "unstableDeltaT", "minDeltaTRatio"}
         );
         nonFinite_ =
             sphDict::getEnumOrDefault(cd, "nonFinite", actionNames, action::fatal);
@@ -56,6 +62,8 @@ Foam::sphRunChecks::sphRunChecks(const dictionary& sphProperties)
             sphDict::getEnumOrDefault(cd, "wallCrossing", actionNames, action::fatal);
         outsideMesh_ =
             sphDict::getEnumOrDefault(cd, "outsideMesh", actionNames, action::fatal);
+        unstableDeltaT_ =
+            sphDict::getEnumOrDefault(cd, "unstableDeltaT", actionNames, action::fatal);
         minDeltaTRatio_ =
             sphDict::getInRangeOrDefault(cd, "minDeltaTRatio", 1e-4, 0, 1);
     }
@@ -70,6 +78,41 @@ bool Foam::sphRunChecks::needsLastGoodState() const
         nonFinite_ == action::fatal
      || wallCrossing_ == action::fatal
      || outsideMesh_ == action::fatal;
+}
+
+
+void Foam::sphRunChecks::checkTimes(const Time& runTime)
+{
+    const dictionary& cd = runTime.controlDict();
+    const scalar start = runTime.startTime().value();
+    const scalar end = runTime.endTime().value();
+    if (runTime.stopAt() != Time::stopAtControls::saEndTime)
+    {
+        return;
+    }
+    const word startFrom(cd.getOrDefault<word>("startFrom", "startTime"));
+    const std::string from
+    (
+        startFrom == "latestTime"
+      ? "the latest time directory (startFrom latestTime)"
+      : startFrom == "firstTime"
+      ? "the first time directory (startFrom firstTime)"
+      : "startTime (startFrom startTime)"
+    );
+    if (end < start - 1e-12*max(mag(start), scalar(1)))
+    {
+        FatalIOErrorInFunction(cd)
+            << "endTime " << end << " in " << cd.name() << " is before the"
+            << " start time " << runTime.timeName(start) << ", "
+            << from.c_str() << ": the run would end before its first step" << nl
+            << "    Set endTime later than the start time" << nl
+            << exit(FatalIOError);
+    }
+    if (end <= start)
+    {
+        Info<< "Nothing to run: endTime " << end << " (" << cd.name()
+            << ") is the start time, " << from.c_str() << nl << endl;
+    }
 }
 
 
@@ -145,26 +188,117 @@ void Foam::sphRunChecks::checkInitialCloud
                 << " the fluid) or the particle regions" << nl
                 << exit(FatalError);
         }
+
+        // None on a wall: closer than a tenth of its spacing (m/rho)^(1/d)
+        // a particle meets its own mirror image, or the contact barrier
+        // (and the gamma correction at a distance of 0), and the first
+        // steps collapse
+        const sphWalls& walls = model.walls();
+        const scalar ratio = sphWalls::minClearance();
+        label worst = -1, worstWall = -1;
+        scalar worstDistance = GREAT, worstSpacing = 1;
+        auto consider = [&](const label i, const label w, const scalar y)
+        {
+            const scalar spacing =
+                std::pow(cloud.mass[i]/cloud.density[i], 1.0/model.dim());
+            if
+            (
+                y < ratio*spacing
+             && (worst < 0 || y/spacing < worstDistance/worstSpacing)
+            )
+            {
+                worst = i;
+                worstWall = w;
+                worstDistance = y;
+                worstSpacing = spacing;
+            }
+        };
+        for (label i = 0; i < n; ++i)
+        {
+            for (label k = contacts.offsets[i]; k < contacts.offsets[i + 1]; ++k)
+            {
+                consider(i, contacts.wall[k], contacts.distance[k]);
+            }
+        }
+        forAll(walls, w)
+        {
+            if (walls[w].isMirror() || walls[w].ghostMirror())
+            {
+                for (label i = 0; i < n; ++i)
+                {
+                    consider(i, w, sphWalls::mirrorDistance(walls[w], cloud.position[i]));
+                }
+            }
+        }
+        if (worst >= 0)
+        {
+            FatalErrorInFunction
+                << "Particle " << cloud.id[worst] << " at "
+                << cloud.position[worst] << " (" << dir/"positions" << ") is"
+                << " on wall '" << walls[worstWall].name()
+                << "' (constant/sphWalls): " << worstDistance << " from it,"
+                << " less than " << ratio << " of its spacing "
+                << worstSpacing << " ((m/rho)^(1/d)); it would meet its own"
+                << " mirror image or the wall's contact barrier, and the"
+                << " time step would collapse" << nl
+                << "    Leave a clearance between the particles and the walls:"
+                << " wallClearance in system/sphSetParticlesDict (sites closer"
+                << " than " << ratio << " dx are always left empty), or move"
+                << " the particle" << nl << exit(FatalError);
+        }
     }
 }
 
 
-void Foam::sphRunChecks::checkMemory(const sphModel& model, const label n)
+Foam::scalar Foam::sphRunChecks::bytesPerParticle(const sphModel& model)
 {
-    // What a particle needs: its fields, its neighbour list (4 bytes an
-    // entry, up to twice the entries for growth) and the step's temporaries
+    // The neighbour list: one label an entry, the entries within the
+    // search radius 2h(1 + margin) at the lattice's density, h = hRatio dx
     const label dim = model.dim();
     const scalar eta = model.hRatio()*2*1.02;
     const scalar nbrs =
         dim == 1 ? 2*eta
       : dim == 2 ? constant::mathematical::pi*eta*eta
       : 4.0/3.0*constant::mathematical::pi*eta*eta*eta;
-    const scalar perParticle =
-        sphCloud::bytesPerParticle() + 2*4*nbrs + 200;
-    const scalar need = perParticle*n;
 
-    // What there is: the memory available, and any limit on the address
-    // space
+    // The rest, measured (peak RSS less that of a small cloud, over clouds
+    // of 5e5 to 5e6 particles in 1, 2 and 3 D: 401, 491, 595 and 693 bytes
+    // a particle at 5.3, 22, 52 and 78 neighbours): the search's keys,
+    // order, radii and tree, the contacts, the positions and velocities kept
+    // for a fault's write, the reading's and the step's temporaries
+    const scalar other = 180;
+
+    return sphCloud::bytesPerParticle() + sizeof(label)*nbrs + other;
+}
+
+
+void Foam::sphRunChecks::checkMemory
+(
+    const sphModel& model,
+    const label n,
+    const fileName& file
+)
+{
+    const scalar perParticle = bytesPerParticle(model);
+    const scalar need = perParticle*n;
+    const scalar MiB = 1048576.0;
+
+    // What the process holds already (the mesh, the libraries): resident
+    // and in the address space
+    scalar resident = 0, addressSpace = 0;
+    {
+        IFstream st("/proc/self/statm");
+        if (st.good())
+        {
+            scalar size = 0, rss = 0;
+            st >> size >> rss;
+            addressSpace = size*sysconf(_SC_PAGESIZE);
+            resident = rss*sysconf(_SC_PAGESIZE);
+        }
+    }
+
+    // What there is: the memory available to this machine, and any limit on
+    // the address space of this process
     scalar available = GREAT;
     {
         IFstream is("/proc/meminfo");
@@ -180,43 +314,117 @@ void Foam::sphRunChecks::checkMemory(const sphModel& model, const label n)
                 }
             }
         }
+    }
+    scalar limit = GREAT;
+    {
         struct rlimit lim;
         if (getrlimit(RLIMIT_AS, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY)
         {
-            // less what the process holds already (the mesh, the libraries)
-            scalar used = 0;
-            IFstream st("/proc/self/statm");
-            if (st.good())
-            {
-                scalar pages = 0;
-                st >> pages;
-                used = pages*sysconf(_SC_PAGESIZE);
-            }
-            available = min(available, scalar(lim.rlim_cur) - used);
+            limit = scalar(lim.rlim_cur) - addressSpace;
         }
     }
 
-    Info<< "Memory: the cloud of " << n << " particles needs about "
-        << need/1048576.0 << " MiB (" << perParticle << " bytes a particle); ";
-    if (available < GREAT)
+    // The processors on this machine share its memory: their needs add up
+    // (every processor takes part)
+    scalar needHere = need;
+    if (Pstream::parRun())
     {
-        Info<< available/1048576.0 << " MiB available" << nl << endl;
-    }
-    else
-    {
-        Info<< "no limit found" << nl << endl;
+        List<string> hosts(Pstream::nProcs());
+        List<scalar> needs(Pstream::nProcs());
+        hosts[Pstream::myProcNo()] = hostName();
+        needs[Pstream::myProcNo()] = need;
+        Pstream::gatherList(hosts);
+        Pstream::gatherList(needs);
+        Pstream::scatterList(hosts);
+        Pstream::scatterList(needs);
+        needHere = 0;
+        forAll(hosts, proci)
+        {
+            if (hosts[proci] == hosts[Pstream::myProcNo()])
+            {
+                needHere += needs[proci];
+            }
+        }
     }
 
-    if (need > available)
+    Info<< "Memory: the cloud of " << returnReduce(n, sumOp<label>())
+        << " particles needs about " << returnReduce(need, sumOp<scalar>())/MiB
+        << " MiB (" << perParticle << " bytes a particle) on top of the "
+        << resident/MiB << " MiB in use"
+        << (Pstream::parRun() ? " on the master" : "") << ": a peak of about "
+        << (resident + need)/MiB << " MiB";
+    if (available < GREAT)
     {
+        Info<< "; " << available/MiB << " MiB available";
+    }
+    if (limit < GREAT)
+    {
+        Info<< ", " << limit/MiB << " MiB left in the address space";
+    }
+    Info<< nl << endl;
+
+    if (needHere > available || need > limit)
+    {
+        const bool machine = needHere > available;
         FatalErrorInFunction
-            << "Not enough memory for the cloud of " << n << " particles: it"
-            << " needs about " << need/1048576.0 << " MiB and "
-            << available/1048576.0 << " MiB are available (MemAvailable, or"
-            << " the limit on the address space less what is in use)" << nl
+            << "Not enough memory for the cloud of " << n << " particles ("
+            << file << "): it needs about "
+            << (machine ? needHere : need)/MiB << " MiB and "
+            << (machine ? available : limit)/MiB << " MiB are available ("
+            << (machine ? "MemAvailable" : "the limit on the address space"
+                " less what is in use")
+            << (machine && needHere > need ? ", shared by the processors on"
+                " this machine" : "")
+            << "); nothing was read or written" << nl
             << "    Use fewer particles (a larger dx in"
             << " system/sphSetParticlesDict) or a machine with more memory"
             << nl << exit(FatalError);
+    }
+}
+
+
+void Foam::sphRunChecks::checkNeighbours
+(
+    const sphModel& model,
+    const fileName& dir
+)
+{
+    // (nNeighbours counts the particle itself)
+    const sphCloud& cloud = model.cloud();
+    label nAlone = 0, first = -1;
+    for (label i = 0; i < cloud.nLocal(); ++i)
+    {
+        if (cloud.nNeighbours[i] <= 1)
+        {
+            if (first < 0) first = i;
+            ++nAlone;
+        }
+    }
+    const label nTotal = returnReduce(cloud.nLocal(), sumOp<label>());
+    const label nAloneTotal = returnReduce(nAlone, sumOp<label>());
+    if (nAloneTotal == 0)
+    {
+        return;
+    }
+    if (nAloneTotal == nTotal)
+    {
+        FatalErrorInFunction
+            << "No particle of the cloud " << dir << " (" << nTotal
+            << " particle(s)) has a neighbour within its support 2h, h = "
+            << "hRatio (m/rho)^(1/d): SPH sums over neighbours (about 20"
+            << " a particle in 2-D at hRatio 1.3)" << nl
+            << "    A cloud needs many particles, with masses (" << dir/"mass"
+            << ") of rho dx^d for their spacing dx: make it with"
+            << " sphSetParticles" << nl << exit(FatalError);
+    }
+    if (first >= 0)
+    {
+        WarningInFunction
+            << nAlone << " particle(s) of the cloud " << dir
+            << " have no neighbour within their support 2h at the start,"
+            << " e.g. particle " << cloud.id[first] << " at "
+            << cloud.position[first] << " (a stray particle in the"
+            << " positions?)" << endl;
     }
 }
 
@@ -374,15 +582,93 @@ void Foam::sphRunChecks::countReflected
     DynamicList<fault>& faults
 )
 {
-    const label n = model.statistics().nReflected;
+    // (on every rank: the count is the total over the ranks)
+    const sphWalls::crossing& r = model.statistics().reflected;
+    const label n = returnReduce(model.statistics().nReflected, sumOp<label>());
     if (n)
     {
         wallCrossings_ += n;
         OStringStream os;
         os  << n << " particle(s) were behind a gamma wall at time "
-            << timeName << " and were put back (wallCrossing warn)";
+            << timeName << " and were put back (wallCrossing warn in the"
+            << " checks of constant/sphProperties)";
+        if (r.particle >= 0)
+        {
+            const sphCloud& cloud = model.cloud();
+            os  << ", e.g. particle " << cloud.id[r.particle] << ", "
+                << -r.distance << " behind wall '"
+                << model.walls()[r.wall].name() << "' (constant/sphWalls),"
+                << " put back at " << cloud.position[r.particle];
+        }
         faults.append({action::warn, os.str()});
     }
+}
+
+
+bool Foam::sphRunChecks::unstableDeltaT
+(
+    const sphModel& model,
+    const scalar dt,
+    const scalar stableDeltaT,
+    const scalar maxCo,
+    const word& timeName,
+    DynamicList<fault>& faults
+)
+{
+    if (!(dt > stableDeltaT*(1 + 1e-9)))
+    {
+        aboveStableStep_ = false;
+        return false;
+    }
+    if (aboveStableStep_ && unstableDeltaT_ == action::warn)
+    {
+        return false;
+    }
+    aboveStableStep_ = true;
+
+    // The particle of the smallest h/(c + |v|) (eq. 62), on the rank that
+    // has it
+    const sphCloud& cloud = model.cloud();
+    label worst = -1;
+    scalar worstScale = GREAT;
+    for (label i = 0; i < cloud.nLocal(); ++i)
+    {
+        const scalar s =
+            particleRelations::cflTimeScale
+            (
+                cloud.smoothingLength[i], cloud.soundSpeed[i], mag(cloud.velocity[i])
+            );
+        if (s < worstScale)
+        {
+            worst = i;
+            worstScale = s;
+        }
+    }
+    const scalar cflScale = returnReduce(worstScale, minOp<scalar>());
+    if (worst < 0 || worstScale > cflScale)
+    {
+        return true;
+    }
+
+    const label i = worst;
+    OStringStream os;
+    os  << "The fixed time step deltaT " << dt << " (entry deltaT of"
+        << " system/controlDict, adjustTimeStep no) is above the stable step "
+        << stableDeltaT << " at time " << timeName << ": Courant number "
+        << dt/stableDeltaT*maxCo << " for maxCo " << maxCo << "; the CFL"
+        << " limit maxCo h/(c + |v|) (eq. 62) is " << maxCo << " x "
+        << cloud.smoothingLength[i] << "/(" << cloud.soundSpeed[i] << " + "
+        << mag(cloud.velocity[i]) << ") = " << maxCo*worstScale
+        << " for particle " << cloud.id[i] << " at " << cloud.position[i];
+    if (stableDeltaT < maxCo*worstScale*(1 - 1e-9))
+    {
+        os  << ", and the contact barrier of the walls or the viscous limit"
+            << " gives " << stableDeltaT;
+    }
+    os  << nl << "    Reduce deltaT, or set adjustTimeStep yes (the step then"
+        << " follows the CFL limit)";
+    faults.append({unstableDeltaT_, os.str()});
+    return true;
 }
 
 

@@ -16,14 +16,16 @@ Description
             densityNotConverged warn;   // Newton-Raphson left a residual
             wallCrossing        fatal;  // a particle behind a wall
             outsideMesh         fatal;  // a particle left the mesh
+            unstableDeltaT      fatal;  // a fixed deltaT above the CFL step
             minDeltaTRatio      1e-4;   // fatal below this times the 1st step
         }
     \endverbatim
     Each check gives faults (an action and a message naming the particle,
     its id, position and the wall or field at fault); the case acts on them
     (sphCase: warn and go on, or write the last good state and stop).  The
-    initial cloud and the memory it needs are checked before the first step,
-    with fatal errors naming the file.
+    times, the walls' ends, the memory a cloud needs (before it is read),
+    and the initial cloud are checked before the first step, with fatal
+    errors naming the file, the entry and the particle or wall.
 
 SourceFiles
     sphRunChecks.C
@@ -35,6 +37,7 @@ SourceFiles
 
 #include "sphModel.H"
 #include "Enum.H"
+#include "Time.H"
 #include "DynamicList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -72,7 +75,12 @@ private:
         action densityNotConverged_;
         action wallCrossing_;
         action outsideMesh_;
+        action unstableDeltaT_;
         scalar minDeltaTRatio_;
+
+        //- Whether the fixed step is above the stable step (warned once
+        //- until it is below again)
+        bool aboveStableStep_;
 
         //- Particles found behind a wall, summed over steps
         label wallCrossings_;
@@ -113,10 +121,15 @@ public:
 
         // Before the run
 
+            //- The times of system/controlDict: endTime not before the
+            //- start time (FatalIOError naming the entry)
+            static void checkTimes(const Time& runTime);
+
             //- The initial cloud of directory dir (nTotal particles on all
             //- processors): masses and densities positive, every particle
-            //- inside the mesh (cells >= 0) and none behind a wall.
-            //- FatalError naming the file or wall
+            //- inside the mesh (cells >= 0), none behind a wall and none on
+            //- a wall (closer than sphWalls::minClearance() of its
+            //- spacing).  FatalError naming the file, the particle, the wall
             static void checkInitialCloud
             (
                 const sphModel& model,
@@ -126,9 +139,29 @@ public:
                 const label nTotal
             );
 
-            //- The memory n particles need against what there is; fatal
-            //- when it does not fit
-            static void checkMemory(const sphModel& model, const label n);
+            //- Bytes a particle needs at the peak of a run: its fields,
+            //- its neighbour list, the search, the state kept for a fault's
+            //- write and the step's temporaries
+            static scalar bytesPerParticle(const sphModel& model);
+
+            //- The memory the n particles of file (on this processor) need,
+            //- before they are read, against what there is (summed over the
+            //- processors of this machine); fatal when it does not fit
+            static void checkMemory
+            (
+                const sphModel& model,
+                const label n,
+                const fileName& file
+            );
+
+            //- After the initial density solution: particles without a
+            //- neighbour within their support (fatal when none has one, as
+            //- in a cloud of one particle; a warning otherwise)
+            static void checkNeighbours
+            (
+                const sphModel& model,
+                const fileName& dir
+            );
 
 
         // After a step
@@ -156,6 +189,20 @@ public:
             void countReflected
             (
                 const sphModel& model,
+                const word& timeName,
+                DynamicList<fault>& faults
+            );
+
+            //- Whether a fixed step dt (adjustTimeStep no) is above the
+            //- stable step of the model (maxCo h/(c + |v|), the contact
+            //- barrier's and the viscous limit); the fault, naming the
+            //- particle that sets it and the entry deltaT, if it is
+            bool unstableDeltaT
+            (
+                const sphModel& model,
+                const scalar dt,
+                const scalar stableDeltaT,
+                const scalar maxCo,
                 const word& timeName,
                 DynamicList<fault>& faults
             );

@@ -113,6 +113,12 @@ public:
         //- The next step for the model (reads the controls first)
         scalar nextDeltaT(const sphModel& model);
 
+        //- The model's stable step when the last step was chosen
+        scalar stableDeltaT() const
+        {
+            return stableDeltaT_;
+        }
+
         //- The Courant number of a step dt: maxCo dt over the stable step
         scalar courantNumber(const scalar dt) const
         {

@@ -237,6 +237,43 @@ Foam::sphCloudIO::contents Foam::sphCloudIO::read
 }
 
 
+Foam::label Foam::sphCloudIO::size(const word& timeName) const
+{
+    const fileName dir(cloudDir(timeName));
+    for (const word& name : {word("positions"), word("coordinates")})
+    {
+        if (!isFile(dir/name))
+        {
+            continue;
+        }
+        IFstream is(dir/name);
+        IOobject io
+        (
+            name, timeName, fileName("lagrangian")/cloudName_, mesh_,
+            IOobject::NO_READ, IOobject::NO_WRITE, false
+        );
+        const bool prev = FatalIOError.throwExceptions(true);
+        label n = -1;
+        try
+        {
+            if (is.good() && io.readHeader(is))
+            {
+                const token first(is);
+                if (first.isLabel() && first.labelToken() >= 0)
+                {
+                    n = first.labelToken();
+                }
+            }
+        }
+        catch (const Foam::error&)
+        {}
+        FatalIOError.throwExceptions(prev);
+        return n;
+    }
+    return -1;
+}
+
+
 void Foam::sphCloudIO::readPositions
 (
     const fileName& posFile,

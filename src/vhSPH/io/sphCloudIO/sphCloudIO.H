@@ -131,6 +131,13 @@ public:
             const scalar depthToDensity
         ) const;
 
+        //- The number of particles of the cloud at timeName, from the
+        //- first token of its positions (or coordinates) file after the
+        //- header, without reading the particles (so that the memory they
+        //- need is known first); -1 when the file is missing or that token
+        //- is not a count (read() then says what is wrong)
+        label size(const word& timeName) const;
+
         //- Read uniform/vhSPHState at timeName, if present
         bool readState(const word& timeName, dictionary& state) const;
 

@@ -138,6 +138,10 @@ public:
         label nMirrorSwaps = 0;
         label nReflected = 0;
 
+        //- The particle put back furthest from behind a gamma wall in the
+        //- last step (wallCrossing warn), and its wall
+        sphWalls::crossing reflected;
+
         //- Parallel runs: particles moved between ranks at the last
         //- distribute(), rebalancings so far, and the largest rank's count
         //- over the mean

@@ -187,26 +187,59 @@ bool Foam::sphModel::applyBoundaries()
         walls_.reflectBehindMirrors(cloud_.position, vHalf, cloud_.acceleration);
 
     // Particles behind a gamma wall, when crossings are only reported: put
-    // them back (reflected in the wall), counted, so the run can go on
+    // them back (reflected in the wall), counted, so the run can go on.  A
+    // particle behind a polygon is behind every edge's line: it is put back
+    // across the wall's nearest edge only (reflecting it in each edge in
+    // turn threw it across the domain), once for each wall it is behind
     stats_.nReflected = 0;
+    stats_.reflected = sphWalls::crossing();
     if (reflectCrossings_ && walls_.size())
     {
         wallContacts behindOnly;
         walls_.build(cloud_.position, scalarField(n, Zero), behindOnly);
         for (label i = 0; i < n; ++i)
         {
-            for (label c = behindOnly.offsets[i]; c < behindOnly.offsets[i + 1]; ++c)
+            const label begin = behindOnly.offsets[i];
+            const label end = behindOnly.offsets[i + 1];
+            bool counted = false;
+            for (label c = begin; c < end; ++c)
             {
-                const scalar y = behindOnly.distance[c];
-                if (y < 0)
+                // the nearest contact behind this contact's wall
+                const label w = behindOnly.wall[c];
+                label nearest = -1;
+                for (label k = begin; k < end; ++k)
                 {
-                    const vector& nw = behindOnly.normal[c];
-                    cloud_.position[i] -= 2*y*nw;
-                    vHalf[i] -= 2*min(vHalf[i] & nw, scalar(0))*nw;
+                    if
+                    (
+                        behindOnly.wall[k] == w && behindOnly.distance[k] < 0
+                     && (nearest < 0 || behindOnly.distance[k] > behindOnly.distance[nearest])
+                    )
+                    {
+                        nearest = k;
+                    }
+                }
+                if (nearest != c)
+                {
+                    continue;
+                }
+                const scalar y = behindOnly.distance[c];
+                const vector& nw = behindOnly.normal[c];
+                if (stats_.reflected.particle < 0 || y < stats_.reflected.distance)
+                {
+                    stats_.reflected.particle = i;
+                    stats_.reflected.wall = w;
+                    stats_.reflected.distance = y;
+                }
+                cloud_.position[i] -= 2*y*nw;
+                vHalf[i] -= 2*min(vHalf[i] & nw, scalar(0))*nw;
+                if (!counted)
+                {
                     ++stats_.nReflected;
+                    counted = true;
                 }
             }
         }
+        stats_.reflected.count = stats_.nReflected;
     }
     if (periodic_.any())
     {

@@ -36,7 +36,8 @@ Foam::meshPatchesWall::meshPatchesWall
     sphWall(name, dim),
     planes_()
 {
-    sphDict::checkKeywords(dict, {"type", "patches"});
+    sphDict::checkKeywords(dict, {"type", "patches", "boundary"});
+    readGammaBoundary(name, dict);
 
     if (!meshPtr)
     {

@@ -7,6 +7,9 @@
 #include "polygonWall.H"
 #include "sphDictionaryChecks.H"
 #include "addToRunTimeSelectionTable.H"
+#include "OStringStream.H"
+#include "boundBox.H"
+#include <algorithm>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -35,13 +38,29 @@ Foam::polygonWall::polygonWall
     ),
     edgeNormals_()
 {
-    sphDict::checkKeywords(dict, {"type", "points", "fluid"});
+    sphDict::checkKeywords(dict, {"type", "points", "fluid", "boundary"});
+    readGammaBoundary(name, dict);
 
     if (dim != 2)
     {
         FatalIOErrorInFunction(dict)
             << "Wall " << name << ": a polygon is a 2-D wall; this case has "
             << dim << " dimension(s)" << nl << exit(FatalIOError);
+    }
+    forAll(points_, i)
+    {
+        points_[i].z() = 0;
+    }
+
+    // A polygon closes itself: a last point that repeats the first (as a
+    // closed line is often written) is left out
+    if (points_.size() > 3 && points_.last() == points_.first())
+    {
+        WarningInFunction
+            << "Wall '" << name << "' in " << dict.name() << ": the last of"
+            << " the 'points' repeats the first, " << points_.first()
+            << "; a polygon closes itself, so it is left out" << endl;
+        points_.setSize(points_.size() - 1);
     }
     if (points_.size() < 3)
     {
@@ -51,14 +70,25 @@ Foam::polygonWall::polygonWall
             Foam::name(points_.size()) + " point(s)"
         );
     }
+    {
+        List<point> distinct;
+        for (const point& p : points_)
+        {
+            if (!distinct.found(p)) distinct.append(p);
+        }
+        if (distinct.size() < 3)
+        {
+            sphDict::badValue
+            (
+                dict, "points", "a polygon of at least 3 distinct points",
+                Foam::name(distinct.size()) + " distinct point(s)"
+            );
+        }
+    }
 
     // Orientation from the signed area
     scalar area2 = 0;
     const label n = points_.size();
-    forAll(points_, i)
-    {
-        points_[i].z() = 0;
-    }
     forAll(points_, i)
     {
         const point& a = points_[i];
@@ -67,12 +97,17 @@ Foam::polygonWall::polygonWall
     }
     if (mag(area2) < VSMALL)
     {
+        // (a symmetric figure eight has no area either: say so)
+        checkChain(points_, true, dict);
         sphDict::badValue(dict, "points", "a polygon of non-zero area", "a degenerate one");
     }
     const bool ccw = area2 > 0;
 
     // The interior of a counter-clockwise polygon is on the left
     edgeNormals_ = chainNormals(points_, true, ccw == fluidInside_, dict);
+
+    // (an inside that is not one region: the sides of the edges disagree)
+    checkChain(points_, true, dict);
 }
 
 
@@ -132,6 +167,113 @@ Foam::vectorField Foam::polygonWall::chainNormals
         normals[s] = left ? leftNormal : -leftNormal;
     }
     return normals;
+}
+
+
+void Foam::polygonWall::checkChain
+(
+    const UList<point>& points,
+    const bool closed,
+    const dictionary& dict
+)
+{
+    const label n = points.size();
+    const label nEdges = closed ? n : n - 1;
+    if (nEdges < 2)
+    {
+        return;
+    }
+    const scalar size = max(boundBox(points).mag(), VSMALL);
+    const scalar tol = 1e-9*size;
+    auto pointText = [&](const label k)
+    {
+        OStringStream os;
+        os  << k << " " << points[k % n];
+        return os.str();
+    };
+
+    // Folds: a vertex where the chain turns back on its last segment
+    for (label k = closed ? 0 : 1; k < (closed ? n : n - 1); ++k)
+    {
+        const vector e1 = points[k] - points[(k + n - 1) % n];
+        const vector e2 = points[(k + 1) % n] - points[k];
+        if (mag(e1 ^ e2) <= 1e-9*mag(e1)*mag(e2) && (e1 & e2) < 0)
+        {
+            sphDict::badValue
+            (
+                dict, "points",
+                "a chain that does not fold back on itself",
+                "one that turns back at point " + pointText(k)
+              + " (the segments before and after it overlap: a wall of no"
+                " width)"
+            );
+        }
+    }
+
+    // Crossings: segments in order of their smallest x, each tested with
+    // those that start before it ends in x
+    auto xMin = [&](const label s)
+    {
+        return min(points[s].x(), points[(s + 1) % n].x());
+    };
+    labelList order(identity(nEdges));
+    std::sort
+    (
+        order.begin(), order.end(),
+        [&](const label a, const label b) { return xMin(a) < xMin(b); }
+    );
+    auto orient = [](const point& a, const point& b, const point& c)
+    {
+        return (b.x() - a.x())*(c.y() - a.y()) - (b.y() - a.y())*(c.x() - a.x());
+    };
+    const scalar areaTol = tol*size;
+    auto sgn = [&](const scalar v) { return v > areaTol ? 1 : (v < -areaTol ? -1 : 0); };
+    auto within = [&](const point& a, const point& b, const point& c)
+    {
+        return
+            c.x() >= min(a.x(), b.x()) - tol && c.x() <= max(a.x(), b.x()) + tol
+         && c.y() >= min(a.y(), b.y()) - tol && c.y() <= max(a.y(), b.y()) + tol;
+    };
+    forAll(order, ia)
+    {
+        const label a = order[ia];
+        const point& p = points[a];
+        const point& q = points[(a + 1) % n];
+        const scalar aMax = max(p.x(), q.x()) + tol;
+        for (label ib = ia + 1; ib < nEdges && xMin(order[ib]) <= aMax; ++ib)
+        {
+            const label b = order[ib];
+            const label lo = min(a, b), hi = max(a, b);
+            if (hi - lo == 1 || (closed && lo == 0 && hi == nEdges - 1))
+            {
+                continue;
+            }
+            if (!closed && (lo == 0 || hi == nEdges - 1))
+            {
+                continue;
+            }
+            const point& r = points[b];
+            const point& t = points[(b + 1) % n];
+            const label d1 = sgn(orient(r, t, p)), d2 = sgn(orient(r, t, q));
+            const label d3 = sgn(orient(p, q, r)), d4 = sgn(orient(p, q, t));
+            const bool meet =
+                (d1*d2 < 0 && d3*d4 < 0)
+             || (d1 == 0 && within(r, t, p)) || (d2 == 0 && within(r, t, q))
+             || (d3 == 0 && within(p, q, r)) || (d4 == 0 && within(p, q, t));
+            if (meet)
+            {
+                sphDict::badValue
+                (
+                    dict, "points",
+                    closed
+                  ? "a polygon that does not cross or touch itself"
+                  : "a chain that does not cross or touch itself",
+                    "one whose segments from point " + pointText(lo)
+                  + " and from point " + pointText(hi) + " meet"
+                );
+            }
+        }
+    }
 }
 
 

@@ -90,6 +90,19 @@ public:
             const dictionary& dict
         );
 
+        //- A chain of points that does not fold back on itself (two
+        //- consecutive segments collinear and opposite: a wall of no width)
+        //- nor cross itself (two segments that are not consecutive meet or
+        //- touch); an open chain's first and last segments may meet the
+        //- chain (an end closed on the wall itself).  FatalIOError on entry
+        //- 'points' of dict, naming the segments
+        static void checkChain
+        (
+            const UList<point>& points,
+            const bool closed,
+            const dictionary& dict
+        );
+
         //- Append the contacts of particle i at p with the edges of a chain
         //- of points (closed: a polygon, the last edge back to the first
         //- point) that lie within reach: the distance to each edge signed

@@ -8,6 +8,7 @@
 #include "polygonWall.H"
 #include "sphDictionaryChecks.H"
 #include "addToRunTimeSelectionTable.H"
+#include "SubList.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -32,7 +33,8 @@ Foam::polylineWall::polylineWall
     points_(dict.get<pointField>("points")),
     edgeNormals_()
 {
-    sphDict::checkKeywords(dict, {"type", "points", "fluid"});
+    sphDict::checkKeywords(dict, {"type", "points", "fluid", "boundary"});
+    readGammaBoundary(name, dict);
     const bool fluidLeft =
         sphDict::getChoice(dict, "fluid", {"left", "right"}) == "left";
 
@@ -56,22 +58,28 @@ Foam::polylineWall::polylineWall
         points_[i].z() = 0;
     }
     edgeNormals_ = polygonWall::chainNormals(points_, false, fluidLeft, dict);
+    polygonWall::checkChain(points_, false, dict);
 }
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::scalar Foam::polylineWall::side(const point& p) const
+Foam::scalar Foam::polylineWall::chainSide
+(
+    const UList<point>& points,
+    const UList<vector>& normals,
+    const point& p
+)
 {
     // The closest point of the chain: segment s, parameter t
-    const label nEdges = edgeNormals_.size();
+    const label nEdges = normals.size();
     label best = 0;
     scalar bestT = 0;
     scalar bestDist = GREAT;
     for (label s = 0; s < nEdges; ++s)
     {
-        const point& a = points_[s];
-        const vector e = points_[s + 1] - a;
+        const point& a = points[s];
+        const vector e = points[s + 1] - a;
         const scalar t = min(max(((p - a) & e)/(e & e), scalar(0)), scalar(1));
         const scalar d = magSqr(p - (a + t*e));
         if (d < bestDist)
@@ -85,17 +93,17 @@ Foam::scalar Foam::polylineWall::side(const point& p) const
     // The normal there: the segment's, or at an inner vertex the mean of
     // the two segments' (the pseudo-normal, which decides the side of every
     // point closest to that vertex)
-    vector normal = edgeNormals_[best];
-    point closest = points_[best] + bestT*(points_[best + 1] - points_[best]);
+    vector normal = normals[best];
+    point closest = points[best] + bestT*(points[best + 1] - points[best]);
     if (bestT >= 1 && best + 1 < nEdges)
     {
-        normal = edgeNormals_[best] + edgeNormals_[best + 1];
-        closest = points_[best + 1];
+        normal = normals[best] + normals[best + 1];
+        closest = points[best + 1];
     }
     else if (bestT <= 0 && best > 0)
     {
-        normal = edgeNormals_[best - 1] + edgeNormals_[best];
-        closest = points_[best];
+        normal = normals[best - 1] + normals[best];
+        closest = points[best];
     }
     return ((p - closest) & normal) >= 0 ? 1 : -1;
 }
@@ -118,6 +126,35 @@ void Foam::polylineWall::contacts
             points_, edgeNormals_, false, p, side(p), reach[i], i, result
         );
     }
+}
+
+
+bool Foam::polylineWall::closesOwnEnd(const label end, const scalar tol) const
+{
+    // The chain without the segment that ends there
+    const label nEdges = edgeNormals_.size();
+    if (nEdges < 2)
+    {
+        return false;
+    }
+    const label first = end == 0 ? 1 : 0;
+    const SubList<point> rest(points_, nEdges, first);
+    const SubList<vector> restNormals(edgeNormals_, nEdges - 1, first);
+    const point& p = end == 0 ? points_.first() : points_.last();
+    DynamicList<contact> near;
+    polygonWall::chainContacts
+    (
+        rest, restNormals, false, p, chainSide(rest, restNormals, p), tol, 0,
+        near
+    );
+    for (const contact& c : near)
+    {
+        if (c.distance < tol)
+        {
+            return true;
+        }
+    }
+    return false;
 }
 
 

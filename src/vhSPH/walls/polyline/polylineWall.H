@@ -60,8 +60,20 @@ class polylineWall
 
     // Private Member Functions
 
+        //- +1 on the fluid side of a chain of points with these segment
+        //- normals, -1 behind it
+        static scalar chainSide
+        (
+            const UList<point>& points,
+            const UList<vector>& normals,
+            const point& p
+        );
+
         //- +1 on the fluid side of the chain, -1 behind it
-        scalar side(const point& p) const;
+        scalar side(const point& p) const
+        {
+            return chainSide(points_, edgeNormals_, p);
+        }
 
 
 public:
@@ -93,6 +105,16 @@ public:
             const scalarField& reach,
             DynamicList<contact>& result
         ) const;
+
+        //- The first and the last point
+        virtual List<point> openEnds() const
+        {
+            return List<point>({points_.first(), points_.last()});
+        }
+
+        //- Whether the end lies on the chain without its end segment
+        //- (within tol), or behind it
+        virtual bool closesOwnEnd(const label end, const scalar tol) const;
 };
 
 

@@ -56,6 +56,26 @@ Foam::autoPtr<Foam::sphWall> Foam::sphWall::New
 
 // * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
 
+void Foam::sphWall::readGammaBoundary
+(
+    const word& name,
+    const dictionary& dict
+)
+{
+    const word boundary(dict.getOrDefault<word>("boundary", "gamma"));
+    if (boundary != "gamma")
+    {
+        FatalIOErrorInFunction(dict)
+            << "Wall '" << name << "' in " << dict.name() << ": entry"
+            << " 'boundary " << boundary << "': a "
+            << dict.get<word>("type") << " wall has only 'boundary gamma'"
+            << " (the default); mirror ghosts ('boundary mirror') are"
+            << " available for plane and circle walls" << nl
+            << exit(FatalIOError);
+    }
+}
+
+
 Foam::vector Foam::sphWall::project(const vector& v) const
 {
     vector p(v);

@@ -84,6 +84,14 @@ protected:
         //- Zero the components beyond dim of a vector
         vector project(const vector& v) const;
 
+        //- The entry 'boundary' of a wall that has only the gamma wall
+        //- (gamma, the default): FatalIOError for any other
+        static void readGammaBoundary
+        (
+            const word& name,
+            const dictionary& dict
+        );
+
 
 public:
 
@@ -177,6 +185,22 @@ public:
             const scalarField& reach,
             DynamicList<contact>& result
         ) const = 0;
+
+        //- The ends of an open wall (a polyline's first and last points),
+        //- round which the fluid could flow unless another wall or the
+        //- mesh's edge closes them; none for a closed wall
+        virtual List<point> openEnds() const
+        {
+            return List<point>();
+        }
+
+        //- Whether the wall itself closes its open end 'end' (0 the first,
+        //- 1 the last): the end lies on the rest of the wall, within tol,
+        //- or behind it
+        virtual bool closesOwnEnd(const label end, const scalar tol) const
+        {
+            return false;
+        }
 };
 
 

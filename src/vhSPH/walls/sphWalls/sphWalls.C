@@ -6,6 +6,7 @@
 
 #include "sphWalls.H"
 #include "SubField.H"
+#include "polyMesh.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -28,6 +29,88 @@ Foam::sphWalls::sphWalls
                 << " { type ...; }" << nl << exit(FatalIOError);
         }
         walls_.append(sphWall::New(e.keyword(), e.dict(), dim, meshPtr));
+    }
+    if (meshPtr)
+    {
+        checkOpenEnds(dict, meshPtr->bounds(), dim);
+    }
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+bool Foam::sphWalls::onOrBehind
+(
+    const sphWall& wall,
+    const point& p,
+    const scalar tol
+)
+{
+    if (wall.isMirror() || wall.ghostMirror())
+    {
+        return mirrorDistance(wall, p) < tol;
+    }
+    DynamicList<sphWall::contact> near;
+    wall.contacts(vectorField(1, p), scalarField(1, tol), near);
+    for (const sphWall::contact& c : near)
+    {
+        if (c.distance < tol)
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+
+void Foam::sphWalls::checkOpenEnds
+(
+    const dictionary& dict,
+    const boundBox& meshBounds,
+    const label dim
+) const
+{
+    // An open wall (a polyline) is one-sided: an end inside the fluid lets
+    // the fluid flow round it, where the side of the wall is not defined
+    // and the gamma correction of the particles there is wrong (negative
+    // densities, NaN).  Each end must lie on the mesh's edge or beyond, on
+    // or behind another wall, or on the rest of the wall itself.
+    const scalar tol = 1e-6*meshBounds.mag();
+    forAll(walls_, w)
+    {
+        const List<point> ends(walls_[w].openEnds());
+        forAll(ends, e)
+        {
+            const point& p = ends[e];
+            bool closed = walls_[w].closesOwnEnd(e, tol);
+            for (direction k = 0; k < dim && !closed; ++k)
+            {
+                closed =
+                    p[k] <= meshBounds.min()[k] + tol
+                 || p[k] >= meshBounds.max()[k] - tol;
+            }
+            forAll(walls_, v)
+            {
+                if (v != w && !closed)
+                {
+                    closed = onOrBehind(walls_[v], p, tol);
+                }
+            }
+            if (!closed)
+            {
+                const word& name = walls_[w].name();
+                FatalIOErrorInFunction(dict.subDict(name))
+                    << "Wall '" << name << "' (" << dict.name() << "): the "
+                    << (e == 0 ? "first" : "last") << " of its 'points', "
+                    << p << ", is an open end: inside the mesh (bounds "
+                    << meshBounds << "), and on or behind no other wall, so"
+                    << " the fluid can flow round it to the back of the wall"
+                    << " (a gap), where the wall's side is not defined" << nl
+                    << "    End the polyline on the mesh's edge or on another"
+                    << " wall (within " << tol << "), or make it a closed"
+                    << " polygon" << nl << exit(FatalIOError);
+            }
+        }
     }
 }
 

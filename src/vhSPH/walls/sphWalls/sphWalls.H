@@ -28,6 +28,7 @@ SourceFiles
 #include "wallContacts.H"
 #include "sphGhosts.H"
 #include "PtrList.H"
+#include "boundBox.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -45,6 +46,27 @@ class sphWalls
         PtrList<sphWall> walls_;
 
 
+    // Private Member Functions
+
+        //- Whether p lies on the wall (within tol) or behind it
+        static bool onOrBehind
+        (
+            const sphWall& wall,
+            const point& p,
+            const scalar tol
+        );
+
+        //- FatalIOError for an open end of a wall (a polyline's) that is
+        //- inside the mesh and closed by no other wall nor by the wall
+        //- itself
+        void checkOpenEnds
+        (
+            const dictionary& dict,
+            const boundBox& meshBounds,
+            const label dim
+        ) const;
+
+
 public:
 
     //- A particle behind a wall
@@ -55,6 +77,15 @@ public:
         label wall = -1;        //- and its wall
         scalar distance = 0;    //- and how far behind
     };
+
+
+    //- The smallest distance of a particle from a wall, in its spacing
+    //- (m/rho)^(1/d): nearer, it meets its own mirror image or the contact
+    //- barrier's force, and the time step collapses
+    static scalar minClearance()
+    {
+        return 0.1;
+    }
 
 
     // Constructors
