@@ -94,6 +94,7 @@ fi
 c=$(copyOf outsideMesh)
 setEntry "$c/system/controlDict" adjustTimeStep no
 setEntry "$c/system/controlDict" deltaT 0.001
+setEntry "$c/constant/sphProperties" checks "{ unstableDeltaT warn; }"
 setU "$c" 50 "(2000 0 0)"
 expectFault "$c" "particle outside the mesh" "Particle 50 at \(.*left the background mesh"
 
@@ -129,23 +130,36 @@ c=$(copyOf nonFinite)
 setEntry "$c/system/controlDict" adjustTimeStep no
 setEntry "$c/system/controlDict" deltaT 0.001
 setEntry "$c/constant/sphProperties" dissipation "{ type artificialViscosity; alpha 0.1; beta 1; }"
+setEntry "$c/constant/sphProperties" checks "{ unstableDeltaT warn; }"
 setU "$c" 50 "(-1e200 0 0)"
 expectFault "$c" "non-finite values" "Particle [0-9]+ has a non-finite"
 
-# 8. Memory: the start states what the cloud needs and stops cleanly when
-# the address space is too small for it (a cloud of about 10^6 particles)
+# 8. Memory: the start states what the cloud needs, before it is read, and
+# stops cleanly when the address space is too small for it (a cloud of
+# about 10^6 particles); the estimated peak is within 20% of the measured
 c="$runDir/memory"
 newCase shallowWater/circularDamWet "$c"
 setEntry "$c/system/sphSetParticlesDict" dx 0.0089
 setEntry "$c/system/controlDict" endTime 0.001
 (cd "$c" && runApplication blockMesh && runApplication sphSetParticles) || fail "memory set-up"
 n=$(sed -n 's/^Wrote \([0-9]*\) particles.*/\1/p' "$c/log.sphSetParticles")
-(cd "$c" && ulimit -v 800000 && timeout 120 vhSPHFoam > log.vhSPHFoam 2>&1)
+(cd "$c" && ulimit -v 450000 && timeout 120 vhSPHFoam > log.vhSPHFoam 2>&1)
 rc=$?
 if [ $rc -ne 0 ] && grep -q "Not enough memory for the cloud of $n particles" "$c/log.vhSPHFoam" \
+    && ! grep -q "^Reading cloud" "$c/log.vhSPHFoam" \
     && ! ls -d "$c"/0.0* > /dev/null 2>&1
 then
-    pass "memory: a cloud of $n particles in 0.8 GB of address space stops before the first step: $(grep -o 'needs about [0-9.]* MiB and [0-9.]* MiB' "$c/log.vhSPHFoam")"
+    pass "memory: a cloud of $n particles in 0.45 GB of address space stops before it is read: $(grep -o 'needs about [0-9.]* MiB and [0-9.]* MiB' "$c/log.vhSPHFoam")"
 else
     fail "memory: exit $rc (see $c/log.vhSPHFoam)"
+fi
+(cd "$c" && /usr/bin/time -f "%M" -o peak.kB timeout 300 vhSPHFoam > log.peak 2>&1)
+est=$(sed -n 's/.*a peak of about \([0-9.]*\) MiB.*/\1/p' "$c/log.peak" | head -1)
+peak=$(tail -1 "$c/peak.kB" 2>/dev/null)
+if [ -n "$est" ] && [ -n "$peak" ] && awk -v e="$est" -v p="$peak" \
+    'BEGIN { r = e/(p/1024); exit !(r > 0.8 && r < 1.2) }'
+then
+    pass "memory: estimated peak $est MiB for $n particles, measured $((peak/1024)) MiB (within 20%)"
+else
+    fail "memory: estimated peak '$est' MiB, measured '$peak' kB (see $c/log.peak)"
 fi

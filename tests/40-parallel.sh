@@ -199,7 +199,8 @@ grep -q "Restart from the written state at time 0.95" "$r/log.restart" \
 # 4. A fault on one rank ----------------------------------------------------
 fc="$runDir/fault"
 prepare "$fc" damBreak1DLine 0.02 0.2 0.1 \
-    "system/controlDict:adjustTimeStep=no" "system/controlDict:deltaT=0.001" || exit 1
+    "system/controlDict:adjustTimeStep=no" "system/controlDict:deltaT=0.001" \
+    "constant/sphProperties:checks={ unstableDeltaT warn; }" || exit 1
 /usr/bin/python3 - "$fc/0/lagrangian/water/U" "$VHSPH_TOP" <<'PY'
 import sys
 sys.path.insert(0, sys.argv[2] + "/tutorials/shallowWater/scripts")
