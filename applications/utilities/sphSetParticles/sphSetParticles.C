@@ -121,7 +121,15 @@ latticeSettings readLattice(const dictionary& setDict, const label dim)
         ) == "latticeSum";
     s.clearance =
         sphDict::getInRangeOrDefault(setDict, "wallClearance", 0.5, 0, 10);
-    s.equalMass = setDict.getOrDefault<Switch>("equalMass", false);
+    s.equalMass =
+        Switch
+        (
+            sphDict::getChoiceOrDefault
+            (
+                setDict, "equalMass", "false",
+                {"true", "false", "yes", "no", "on", "off"}
+            )
+        );
 
     if (s.type != particleLattice::type::square && dim != 2)
     {
@@ -476,8 +484,10 @@ scalar fillEqualMassLine
 
     DynamicList<point> lineSites;
     DynamicList<label> pieceOf;
+    DynamicList<scalar> spacing;    // to the nearer neighbour (or end)
     for (label s = 0; s < nStretches; ++s)
     {
+        const label firstSite = lineSites.size();
         label p = first[s];
         scalar massBefore = 0;      // of the stretch's pieces before p
         const scalar offset = 0.5*(stretchMass[s] - nParticles[s]*mx);
@@ -501,16 +511,29 @@ scalar fillEqualMassLine
             lineSites.append(point(x, midPlane.y(), midPlane.z()));
             pieceOf.append(p);
         }
+        // The spacing of a site: to its nearer neighbour, or twice the
+        // gap to the stretch's end (half a particle's mass from it)
+        const scalar begin = pieces[first[s]].begin;
+        const scalar end = pieces[first[s + 1] - 1].end;
+        for (label i = firstSite; i < lineSites.size(); ++i)
+        {
+            const scalar x = lineSites[i].x();
+            spacing.append
+            (
+                min
+                (
+                    i > firstSite ? x - lineSites[i - 1].x() : 2*(x - begin),
+                    i + 1 < lineSites.size()
+                  ? lineSites[i + 1].x() - x : 2*(end - x)
+                )
+            );
+        }
     }
 
     // Walls: the clearance in units of each site's own spacing, less a
-    // round-off margin
+    // round-off margin (a stretch that ends at a wall keeps its end sites)
     const pointField sites(std::move(lineSites));
-    scalarField reach(sites.size());
-    forAll(sites, i)
-    {
-        reach[i] = (1 - 1e-9)*clearance*mx/pieces[pieceOf[i]].rho;
-    }
+    const scalarField reach((1 - 1e-9)*clearance*scalarField(std::move(spacing)));
     const boolList nearWall(nearWalls(model.walls(), sites, reach));
     forAll(sites, i)
     {
