@@ -284,7 +284,7 @@ def main():
                 ("bore within %.2e m of Stoker's" % bars["bore"], abs(r["bore"]["error"]) < bars["bore"],
                  r["bore"]["error"]),
             ]
-        return vhsphcase.report_checks("damBreakWet1D", checks)
+        return vhsphcase.report_checks("damBreakWet1D h1/h0 %g dx %g" % (r["ratio"], r["dx"]), checks)
     return 0
 
 
