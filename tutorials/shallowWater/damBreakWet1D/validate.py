@@ -210,7 +210,7 @@ def convergence(dirs, outdir):
 
 
 def ratios(dirs):
-    rows = table(dirs)
+    rows = sorted(table(dirs), key=lambda r: r.get("ratio", np.inf))
     print("Depth ratios (t = end time; L1 over the disturbed stretch):")
     print("  %6s %9s %10s %12s %12s %10s %7s %9s %6s" % (
         "h1/h0", "particles", "reached", "depth L1/h0", "u L1/c0", "bore [m]", "steps", "median dt", "CPU s"))
