@@ -533,7 +533,10 @@ scalar fillEqualMassLine
     // Walls: the clearance in units of each site's own spacing, less a
     // round-off margin (a stretch that ends at a wall keeps its end sites)
     const pointField sites(std::move(lineSites));
-    const scalarField reach((1 - 1e-9)*clearance*scalarField(std::move(spacing)));
+    const scalarField reach
+    (
+        (1 - 1e-9)*clearance*scalarField(std::move(spacing))
+    );
     const boolList nearWall(nearWalls(model.walls(), sites, reach));
     forAll(sites, i)
     {
@@ -579,7 +582,8 @@ scalar fillEqualMassLattices
     }
     forAll(regions, ri)
     {
-        const scalar spacing = ls.dx*std::pow(rhoMax/regions[ri].rho(0), 1.0/dim);
+        const scalar spacing =
+            ls.dx*std::pow(rhoMax/regions[ri].rho(0), 1.0/dim);
         const particleLattice lattice(dim, ls.type, spacing, ls.origin);
         fillLattice
         (
