@@ -585,10 +585,11 @@ scalar fillEqualMassLattices
         const scalar spacing =
             ls.dx*std::pow(rhoMax/regions[ri].rho(0), 1.0/dim);
         const particleLattice lattice(dim, ls.type, spacing, ls.origin);
+        // (a site at the clearance exactly is kept: round-off margin)
         fillLattice
         (
             lattice, regions[ri].bounds(), regions, ri, model, meshBounds,
-            ls.clearance*spacing, filled
+            (1 - 1e-9)*ls.clearance*spacing, filled
         );
     }
     return rhoMax*particleLattice(dim, ls.type, ls.dx, ls.origin).siteVolume();
