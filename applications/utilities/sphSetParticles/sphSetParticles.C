@@ -552,6 +552,48 @@ scalar fillEqualMassLine
 }
 
 
+//- A warning when a region's lattice of the given spacing does not fit a
+//- periodic length (a whole number of rows, even for hexagonal rows in y):
+//- its rows would meet across the period at another spacing
+void warnSeam
+(
+    const latticeSettings& ls,
+    const sphRegion& region,
+    const scalar spacing,
+    const periodicBox& periodic,
+    const dictionary& regionsDict
+)
+{
+    const bool hexagonal = ls.type == particleLattice::type::hexagonal;
+    for (direction k = 0; k < 3; ++k)
+    {
+        const scalar L = periodic.length[k];
+        if (!(L > 0)) continue;
+        const scalar rowSpacing =
+            hexagonal && k == 1 ? 0.5*std::sqrt(3.0)*spacing : spacing;
+        const scalar rows = L/rowSpacing;
+        const label whole = label(std::round(rows));
+        if
+        (
+            mag(rows - whole) > 1e-6*rows
+         || whole == 0
+         || (hexagonal && k == 1 && whole % 2)
+        )
+        {
+            WarningInFunction
+                << "Region " << region.name() << " of " << regionsDict.name()
+                << ": its equalMass spacing " << spacing << " makes "
+                << rows << " rows over the periodic length " << L
+                << " in direction " << label(k)
+                << ", not a whole"
+                << (hexagonal && k == 1 ? " and even" : "") << " number"
+                << ": a seam across the period (choose dx or the depths so"
+                << " that dx (rhoMax/rho)^(1/d) divides it)" << nl;
+        }
+    }
+}
+
+
 //- Fills each region with its own lattice of spacing dx (rhoMax/rho)^(1/d)
 //- (equalMass in 2-D and 3-D: the regions' densities must be uniform, from
 //- depth or rho).  Returns rhoMax times the site volume at spacing dx: the
@@ -585,6 +627,7 @@ scalar fillEqualMassLattices
         const scalar spacing =
             ls.dx*std::pow(rhoMax/regions[ri].rho(0), 1.0/dim);
         const particleLattice lattice(dim, ls.type, spacing, ls.origin);
+        warnSeam(ls, regions[ri], spacing, model.periodic(), regionsDict);
         // (a site at the clearance exactly is kept: round-off margin)
         fillLattice
         (
