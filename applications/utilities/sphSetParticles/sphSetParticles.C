@@ -51,7 +51,12 @@ Description
     the solver reads them (sphCaseInput).
 
     equalMass: one mass m for every particle, so that regions of different
-    densities (depths) are not regions of different masses.  In 1-D the
+    densities (depths) are not regions of different masses (a light
+    particle that a bore drives into deep water gets h = hRatio (m/rho)^(1/d)
+    far below its neighbours', and the CFL step with it: damBreakWet1D at
+    h1/h0 = 0.01 takes 26 times the steps, or collapses with Monaghan's
+    1992 viscosity).  The wall clearance is then in units of each site's
+    own spacing.  In 1-D the
     sites follow the mass along the line, M(x) = int rho dx, at
         M(x_k) = (k + 1/2) m_x,    i.e.  x_{k+1} = x_k + m_x/rho(x),
     with m_x = rhoMax dx (adjusted so that each wet stretch holds a whole
