@@ -83,7 +83,6 @@ Description
 #include "particleLattice.H"
 #include "sphCloudIO.H"
 #include "sphRelaxation.H"
-#include "IFstream.H"
 #include <sys/resource.h>
 
 using namespace Foam;
@@ -126,6 +125,16 @@ latticeSettings readLattice(const dictionary& setDict, const label dim)
         ) == "latticeSum";
     s.clearance =
         sphDict::getInRangeOrDefault(setDict, "wallClearance", 0.5, 0, 10);
+    if (s.clearance < sphWalls::minClearance())
+    {
+        // the solver stops for a particle closer than this to a wall
+        WarningInFunction
+            << "wallClearance " << s.clearance << " in " << setDict.name()
+            << " is below " << sphWalls::minClearance() << ": sites closer"
+            << " than " << sphWalls::minClearance() << " dx to a wall are"
+            << " left empty all the same" << endl;
+        s.clearance = sphWalls::minClearance();
+    }
     s.equalMass =
         Switch
         (
@@ -208,6 +217,97 @@ pointField latticeSites
         all = boundBox(lo, hi);
     }
     return lattice.sites(all);
+}
+
+
+//- The lattice sites in the regions' box, about (as a real: a count that
+//- would overflow a label is what this is for), and whether the machine
+//- can hold them: FatalIOError on dx of setDict if not
+void checkSites
+(
+    const dictionary& setDict,
+    const latticeSettings& ls,
+    const boundBox& box,
+    const label dim
+)
+{
+    scalar volume = 1;
+    for (label k = 0; k < dim; ++k)
+    {
+        volume *= box.span()[k] + ls.dx;
+    }
+    const scalar siteVolume =
+        ls.type == particleLattice::type::hexagonal
+      ? 0.5*std::sqrt(3.0)*sqr(ls.dx) : std::pow(ls.dx, dim);
+    const scalar nSites = volume/siteVolume;
+
+    // About 300 bytes a site at the peak (measured: 283 bytes a particle
+    // over 1e6 to 5e6 particles, with the sites and the cloud)
+    const scalar need = 300*nSites;
+    scalar available = GREAT;
+    {
+        IFstream is("/proc/meminfo");
+        string line;
+        while (is.good() && is.getLine(line))
+        {
+            if (line.find("MemAvailable:") == 0)
+            {
+                available = 1024*std::atof(line.substr(13).c_str());
+                break;
+            }
+        }
+        struct rlimit lim;
+        if (getrlimit(RLIMIT_AS, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY)
+        {
+            available = min(available, scalar(lim.rlim_cur));
+        }
+    }
+    if (nSites > 0.5*labelMax || need > available)
+    {
+        FatalIOErrorInFunction(setDict)
+            << "dx " << ls.dx << " in " << setDict.name() << " gives about "
+            << nSites << " lattice sites in the regions' box " << box
+            << ", which need about " << need/1048576.0 << " MiB; "
+            << (nSites > 0.5*labelMax
+              ? "more than a cloud can count (labels of 32 bits)"
+              : (Foam::name(available/1048576.0) + " MiB are available").c_str())
+            << nl << "    Use a larger dx, or smaller regions" << nl
+            << exit(FatalIOError);
+    }
+}
+
+
+//- Time directories of an earlier run besides the start time, which a rerun
+//- of sphSetParticles would leave beside the new cloud (or, with startFrom
+//- latestTime, write the new cloud over): vhSPHFoam would mix them with the
+//- new results.  FatalIOError naming them
+void checkOtherTimes(const Time& runTime)
+{
+    // Any time but the one written to: with startFrom latestTime the start
+    // is the last result, and with startTime 0 the results come after it
+    const word start(runTime.timeName());
+    wordList others;
+    for (const instant& t : runTime.times())
+    {
+        if (t.name() != start && t.name() != runTime.constant())
+        {
+            others.append(t.name());
+        }
+    }
+    if (others.size())
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "The case holds " << others.size() << " time director"
+            << (others.size() == 1 ? "y" : "ies") << " besides the start time "
+            << start << " (startFrom/startTime of "
+            << runTime.controlDict().name() << "), from an earlier run: "
+            << flatOutput(SubList<word>(others, min(others.size(), label(8))))
+            << (others.size() > 8 ? " ..." : "") << nl
+            << "    A new initial cloud in " << start << " would be mixed"
+            << " with old results (or written over one): remove them first"
+            << " (foamListTimes -rm), or copy the case" << nl
+            << exit(FatalIOError);
+    }
 }
 
 
