@@ -823,10 +823,13 @@ int main(int argc, char *argv[])
     {
         boundBox all(regions[0].bounds());
         for (const sphRegion& r : regions) all.add(r.bounds());
+        // (a site at the clearance exactly is kept: round-off margin; a
+        // polar ring at dx/2 from a circle wall kept only in part left a
+        // pond with holes at its edge, which did not stay at rest)
         fillLattice
         (
             lattice, all, regions, -1, model, mesh.bounds(),
-            ls.clearance*ls.dx, filled
+            (1 - 1e-9)*ls.clearance*ls.dx, filled
         );
     }
     const label n = filled.x.size();
