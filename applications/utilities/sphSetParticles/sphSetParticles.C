@@ -22,6 +22,9 @@ Description
         dx          0.01;           // spacing
         origin      (0 0 0);        // lattice anchor: sites at origin + (k + 1/2) dx
         massFrom    latticeSum;     // latticeSum (exact interior density) | spacing
+        massIterations 0;           // corrections of the masses so that the
+                                    // run's density solution reproduces the
+                                    // regions' density at every particle [0]
         equalMass   false;          // true: every particle of the same mass,
                                     // the spacing dx where the density is
                                     // largest and dx (rhoMax/rho)^(1/d)
@@ -102,6 +105,7 @@ struct latticeSettings
     bool latticeSum = true;
     bool equalMass = false;
     scalar clearance = 0.5;
+    label massIterations = 0;
 };
 
 
@@ -125,6 +129,8 @@ latticeSettings readLattice(const dictionary& setDict, const label dim)
         ) == "latticeSum";
     s.clearance =
         sphDict::getInRangeOrDefault(setDict, "wallClearance", 0.5, 0, 10);
+    s.massIterations =
+        sphDict::getLabelInRangeOrDefault(setDict, "massIterations", 0, 0, 1000);
     if (s.clearance < sphWalls::minClearance())
     {
         // the solver stops for a particle closer than this to a wall
@@ -743,6 +749,61 @@ scalar fillEqualMassLattices
     return rhoMax*particleLattice(dim, ls.type, ls.dx, ls.origin).siteVolume();
 }
 
+//- The largest |rho_I - rho0_I|/max rho0 of the model's density solution
+//- against the prescribed densities rho0 (by the cloud's ids: site order)
+scalar densityMismatch(const sphCloud& cloud, const UList<scalar>& rho0)
+{
+    scalar worst = 0, top = 0;
+    for (label i = 0; i < cloud.nLocal(); ++i)
+    {
+        const scalar r0 = rho0[cloud.id[i]];
+        worst = max(worst, mag(cloud.density[i] - r0));
+        top = max(top, r0);
+    }
+    return worst/max(top, VSMALL);
+}
+
+
+//- Masses corrected so that the density solution of the run's model (its
+//- kernel, h, walls and mirrors) reproduces the prescribed density at every
+//- particle: where the density varies (a free surface over a bed) the
+//- lattice sum with one mass per region's density is not the prescribed
+//- profile, and the water would move.  A fixed point of
+//-     m_I <- m_I rho0_I/rho_I(m)                                    (S1)
+//- (rho = sum_J m_J W_IJ(h): smooth errors decay at once, the highest
+//- frequencies of the lattice slowly)
+void correctMasses
+(
+    sphModel& model,
+    sphCloud& cloud,
+    const UList<scalar>& rho0,
+    const label nIter
+)
+{
+    model.cloud() = cloud;
+    model.initialise();
+    Info<< "Mass correction (massIterations " << nIter << "): largest"
+        << " |rho - rho0|/max rho0 of the density solution " << nl
+        << "    lattice masses " << densityMismatch(model.cloud(), rho0)
+        << nl;
+    for (label k = 1; k <= nIter; ++k)
+    {
+        sphCloud& c = model.cloud();
+        for (label i = 0; i < c.nLocal(); ++i)
+        {
+            c.mass[i] *= rho0[c.id[i]]/c.density[i];                  // (S1)
+        }
+        model.initialise();
+        if (k == nIter || k < 4 || k % 10 == 0)
+        {
+            Info<< "    iteration " << k << ": "
+                << densityMismatch(model.cloud(), rho0) << nl;
+        }
+    }
+    cloud = model.cloud();
+    cloud.velocity = Zero;
+}
+
 } // End anonymous namespace
 
 
@@ -782,7 +843,7 @@ int main(int argc, char *argv[])
         setDict,
         {
             "lattice", "dx", "origin", "massFrom", "equalMass",
-            "wallClearance", "regions", "relaxation"
+            "massIterations", "wallClearance", "regions", "relaxation"
         }
     );
     const latticeSettings ls(readLattice(setDict, dim));
@@ -876,6 +937,16 @@ int main(int argc, char *argv[])
         cloud.density[i] = rho[i];
         cloud.velocity[i] = r.U();
         cloud.id[i] = i;
+    }
+
+    // Masses matching the regions' densities in the run's density solution
+    if (ls.massIterations > 0)
+    {
+        correctMasses(modelPtr.ref(), cloud, rho, ls.massIterations);
+        forAll(cloud.position, i)
+        {
+            cloud.velocity[i] = regions[owner[cloud.id[i]]].U();
+        }
     }
 
     // Relaxed to an equilibrium of the run's model, then the regions'
