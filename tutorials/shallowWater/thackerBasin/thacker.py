@@ -1,0 +1,82 @@
+#!/usr/bin/python3
+"""thackerBasin: Thacker's planar oscillation in a parabolic basin, 1-D, and
+the bed for the case.
+
+Thacker (1981, J. Fluid Mech. 107, 499-508), in its 1-D form (SWASHES,
+Delestre et al. 2013, J. Numer. Methods Fluids 72, section 4.2.2, "planar
+surface in a parabola without friction"): over the bed
+
+    b(x) = h0 ((x - L/2)^2/a^2 - 1)                                     (T1)
+
+the water is a lens whose free surface stays a plane and whose centre
+oscillates, frictionless, at omega = sqrt(2 g h0)/a.  With x' = x - L/2 and
+the centre's displacement s(t) (this case starts as it crosses the middle,
+the free surface flat, every particle at the same velocity):
+
+    s(t)      = -s0 sin(omega t),  u(t) = ds/dt = -s0 omega cos(omega t)  (T2)
+    h(x, t)   = h0 (1 - (x' - s)^2/a^2)  where positive, else dry        (T3)
+    eta(x, t) = b + h = h0 (2 x' s - s^2)/a^2                            (T4)
+    shoreline x = L/2 + s -+ a                                           (T5)
+
+(T2-T4 satisfy h_t + (h u)_x = 0 and u_t = -g eta_x exactly: eta_x =
+2 h0 s/a^2, u_t = -s0 omega^2 ... = -g eta_x with omega^2 = 2 g h0/a^2.)
+The energy per unit width is constant:
+    E = rhoW (1/2 M u^2 + g int (b h + h^2/2) dx),  M = int h dx = 4 a h0/3
+and its kinetic part swings between 0 and rhoW M (s0 omega)^2/2.
+
+  thacker.py bed CASE [--spacing DX]   write CASE/constant/bed.asc
+"""
+import argparse
+import os
+
+import numpy as np
+
+L, A, H0, S0, G = 4.0, 1.0, 0.5, 0.5, 9.81
+OMEGA = np.sqrt(2*G*H0)/A
+PERIOD = 2*np.pi/OMEGA
+
+
+def bed(x):
+    return H0*((x - 0.5*L)**2/A**2 - 1)                                  # (T1)
+
+
+def shift(t):
+    return -S0*np.sin(OMEGA*t)                                           # (T2)
+
+
+def velocity(t):
+    return -S0*OMEGA*np.cos(OMEGA*t)                                     # (T2)
+
+
+def depth(x, t):
+    return np.maximum(0.0, H0*(1 - (x - 0.5*L - shift(t))**2/A**2))      # (T3)
+
+
+def eta(x, t):
+    s = shift(t)
+    return H0*(2*(x - 0.5*L)*s - s**2)/A**2                              # (T4)
+
+
+def shoreline(t):
+    return 0.5*L + shift(t) - A, 0.5*L + shift(t) + A                    # (T5)
+
+
+def write_bed(case, d=0.005, lo=-0.2, hi=4.2):
+    n = int(round((hi - lo)/d)) + 1
+    x = lo + d*np.arange(n)
+    with open(os.path.join(case, "constant", "bed.asc"), "w") as out:
+        out.write("ncols %d\nnrows 1\nxllcenter %.10g\nyllcenter 0\ncellsize %.10g\n" % (n, lo, d))
+        out.write(" ".join("%.12g" % v for v in bed(x)) + "\n")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("what", choices=["bed"])
+    ap.add_argument("case")
+    ap.add_argument("--spacing", type=float, default=0.005)
+    a = ap.parse_args()
+    write_bed(a.case, a.spacing)
+
+
+if __name__ == "__main__":
+    main()
