@@ -1,0 +1,77 @@
+#!/bin/bash
+# Bed elevation, fast variants of lakeAtRest and thackerBasin: the 1-D bump
+# and step relaxed to rest and run for 5 s, the 2-D hill at dx = 0.2 for
+# 4 s (max |u|/sqrt(g d), max |eta - eta0|/d against bars), Thacker's lens
+# for one period (depth L1, shoreline, centre, energy drift); and that the
+# checks bite: the same set-ups run over a flat bed (the bed term gone)
+# must move and fail them
+. "$(dirname "$0")/lib.sh" "$1"
+
+tut="$VHSPH_TOP/tutorials/shallowWater"
+lake="$runDir/shallowWater/lakeAtRest"
+for c in bump step hill
+do
+    newCase shallowWater/lakeAtRest/$c "$lake/$c"
+    /usr/bin/python3 "$tut/lakeAtRest/makeBed.py" "$lake/$c" $c
+done
+cp "$tut"/lakeAtRest/*.py "$lake/"
+setEntry "$lake/bump/system/controlDict" endTime 5
+setEntry "$lake/step/system/controlDict" endTime 5
+setEntry "$lake/hill/system/sphSetParticlesDict" dx 0.2
+for c in bump step hill
+do
+    solve "$lake/$c" || exit 1
+done
+grep -q "(converged)" "$lake/bump/log.sphSetParticles" \
+    && pass "the bump's relaxation converges" || fail "the bump's relaxation does not converge"
+/usr/bin/python3 "$lake/validate.py" --dir "$lake" bump step
+# the hill at dx = 0.2: its own bars (the tutorial's dx = 0.1 halves eta)
+/usr/bin/python3 "$lake/validate.py" --dir "$lake" hill > "$lake/log.hill" 2>&1
+/usr/bin/python3 - "$lake" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1] + "/validation.json"))["hill"]
+for key, bar in (("speed", 8e-5), ("eta", 5e-3)):
+    v = r["max_" + key]
+    print("%s 15-bed: hill (dx 0.2, 4 s): max %s below %g (%.3e)" % ("PASS" if v < bar else "FAIL", key, bar, v))
+PY
+
+# The checks bite: the bump's set-up (depth = eta - b) run over a flat bed
+flat="$runDir/flatBed/lakeAtRest"
+newCase shallowWater/lakeAtRest/bump "$flat/bump"
+/usr/bin/python3 "$tut/lakeAtRest/makeBed.py" "$flat/bump" bump
+cp "$tut"/lakeAtRest/*.py "$flat/"
+setEntry "$flat/bump/system/controlDict" endTime 2
+(cd "$flat/bump" && runApplication blockMesh && runApplication sphSetParticles) \
+    || { fail "flat-bed set-up"; exit 1; }
+foamDictionary -entry bed -remove "$flat/bump/constant/sphProperties" > /dev/null
+(cd "$flat/bump" && runApplication vhSPHFoam) || { fail "flat-bed run"; exit 1; }
+if /usr/bin/python3 "$flat/validate.py" --dir "$flat" bump > "$flat/log.validate" 2>&1
+then
+    fail "the lake-at-rest checks pass without the bed term"
+else
+    pass "the lake-at-rest checks fail without the bed term ($(grep -c FAIL "$flat/log.validate") FAIL lines)"
+fi
+
+# Thacker's lens, one period
+t="$runDir/shallowWater/thackerBasin"
+newCase shallowWater/thackerBasin "$t"
+/usr/bin/python3 "$t/thacker.py" bed "$t"
+setEntry "$t/system/controlDict" endTime 2.0061
+solve "$t" || exit 1
+/usr/bin/python3 "$t/validate.py" --case "$t"
+
+# ... and over a flat bed: the lens spreads as a dam break
+tf="$runDir/flatBed/thackerBasin"
+newCase shallowWater/thackerBasin "$tf"
+/usr/bin/python3 "$tf/thacker.py" bed "$tf"
+setEntry "$tf/system/controlDict" endTime 0.3
+(cd "$tf" && runApplication blockMesh && runApplication sphSetParticles) \
+    || { fail "flat-bed Thacker set-up"; exit 1; }
+foamDictionary -entry bed -remove "$tf/constant/sphProperties" > /dev/null
+(cd "$tf" && runApplication vhSPHFoam) || { fail "flat-bed Thacker run"; exit 1; }
+if /usr/bin/python3 "$tf/validate.py" --case "$tf" > "$tf/log.validate" 2>&1
+then
+    fail "the Thacker checks pass without the bed term"
+else
+    pass "the Thacker checks fail without the bed term ($(grep -c FAIL "$tf/log.validate") FAIL lines)"
+fi
