@@ -36,7 +36,7 @@ G, ETA0 = 9.81, 0.5
 BARS = {
     "bump": {"speed": 3.5e-4, "eta": 1.6e-3},
     "step": {"speed": 5e-4, "eta": 0.27, "etaAway": 1.4e-2},
-    "hill": {"speed": 2.8e-4, "eta": 1.8e-3},
+    "hill": {"speed": 1.2e-4, "eta": 1.6e-3},
 }
 
 

@@ -24,7 +24,15 @@ The energy per unit width is constant:
     E = rhoW (1/2 M u^2 + g int (b h + h^2/2) dx),  M = int h dx = 4 a h0/3
 and its kinetic part swings between 0 and rhoW M (s0 omega)^2/2.
 
-  thacker.py bed CASE [--spacing DX]   write CASE/constant/bed.asc
+In 2-D (basin2D/), over the paraboloid b = h0 (r^2/a^2 - 1), r the distance
+from (L/2, L/2), Thacker's planar solution with the centre moving along x
+(his elliptic orbit flattened to a line) is the same with
+    h(x, y, t) = h0 (1 - ((x' - s)^2 + y'^2)/a^2)                       (T6)
+eta (T4) unchanged (a plane tilting about the y axis), u = (ds/dt, 0), and
+the shoreline the circle of radius a about (L/2 + s, L/2); then
+M = pi a^2 h0/2.
+
+  thacker.py bed CASE [--dim 2] [--spacing DX]   write CASE/constant/bed.asc
 """
 import argparse
 import os
@@ -48,8 +56,15 @@ def velocity(t):
     return -S0*OMEGA*np.cos(OMEGA*t)                                     # (T2)
 
 
-def depth(x, t):
-    return np.maximum(0.0, H0*(1 - (x - 0.5*L - shift(t))**2/A**2))      # (T3)
+def depth(x, t, y=None):
+    r2 = (x - 0.5*L - shift(t))**2
+    if y is not None:
+        r2 = r2 + (y - 0.5*L)**2                                         # (T6)
+    return np.maximum(0.0, H0*(1 - r2/A**2))                             # (T3)
+
+
+def lens_mass(dim):
+    return 4*A*H0/3 if dim == 1 else np.pi*A**2*H0/2
 
 
 def eta(x, t):
@@ -61,21 +76,28 @@ def shoreline(t):
     return 0.5*L + shift(t) - A, 0.5*L + shift(t) + A                    # (T5)
 
 
-def write_bed(case, d=0.005, lo=-0.2, hi=4.2):
+def write_bed(case, d=0.005, lo=-0.2, hi=4.2, dim=1):
     n = int(round((hi - lo)/d)) + 1
     x = lo + d*np.arange(n)
     with open(os.path.join(case, "constant", "bed.asc"), "w") as out:
-        out.write("ncols %d\nnrows 1\nxllcenter %.10g\nyllcenter 0\ncellsize %.10g\n" % (n, lo, d))
-        out.write(" ".join("%.12g" % v for v in bed(x)) + "\n")
+        if dim == 1:
+            out.write("ncols %d\nnrows 1\nxllcenter %.10g\nyllcenter 0\ncellsize %.10g\n" % (n, lo, d))
+            out.write(" ".join("%.12g" % v for v in bed(x)) + "\n")
+        else:
+            out.write("ncols %d\nnrows %d\nxllcenter %.10g\nyllcenter %.10g\ncellsize %.10g\n"
+                      % (n, n, lo, lo, d))
+            for y in x[::-1]:
+                out.write(" ".join("%.12g" % v for v in bed(x) + H0*(y - 0.5*L)**2/A**2) + "\n")
 
 
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("what", choices=["bed"])
     ap.add_argument("case")
-    ap.add_argument("--spacing", type=float, default=0.005)
+    ap.add_argument("--dim", type=int, choices=[1, 2], default=1)
+    ap.add_argument("--spacing", type=float, default=None)
     a = ap.parse_args()
-    write_bed(a.case, a.spacing)
+    write_bed(a.case, a.spacing or (0.005 if a.dim == 1 else 0.02), dim=a.dim)
 
 
 if __name__ == "__main__":

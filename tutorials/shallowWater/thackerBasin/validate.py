@@ -4,6 +4,10 @@ frictionless), against the exact solution of thacker.py (T1-T5).
 
   validate.py [--case DIR] [--plots]
 
+The 1-D case (this folder) or the 2-D one (basin2D/, T6: the shoreline
+error is then the largest | r_max - a | over 72 sectors about the exact
+centre, r_max the outermost particle's distance in the sector).
+
 At every written time (a twentieth of the period, three periods):
   - depth L1: int |d - h| dx / int h dx over the particles (V_I = m_I/rho_I)
   - shoreline: the outermost particles against x = L/2 + s -+ a (T5), in m
@@ -33,6 +37,8 @@ import vhsphcase  # noqa: E402
 
 BARS = {"L1": 7.5e-4, "shoreline": 1.5e-2, "centre": 3e-6, "amplitude": 2.5e-6,
         "spuriousVelocity": 0.08, "energyDrift": 5.5e-6}
+BARS2D = {"L1": 9e-3, "shoreline": 4e-2, "centre": 1.3e-6, "amplitude": 1.5e-6,
+          "spuriousVelocity": 1.7, "energyDrift": 3.5e-6}
 
 
 def energies(case):
@@ -49,12 +55,19 @@ def energies(case):
     return np.array(t), np.array(e), np.array(k)
 
 
+def dimensions(case):
+    with open(os.path.join(case, "constant", "sphProperties")) as f:
+        return int(re.search(r"^\s*nDimensions\s+(\d)", f.read(), re.M).group(1))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--case", default=here)
     ap.add_argument("--plots", action="store_true")
     a = ap.parse_args()
     c = vhsphcase.Case(a.case)
+    dim = dimensions(a.case)
+    bars = BARS if dim == 1 else BARS2D
     r = {"times": [], "L1": [], "shoreline": [], "centre": [], "spuriousVelocity": [], "xc": []}
     uAmp = T.S0*T.OMEGA
     for tn in c.times():
@@ -62,12 +75,24 @@ def main():
         d = c.cloud(tn, ["U", "depth", "mass", "rho"])
         x = d["positions"][:, 0]
         V = d["mass"]/d["rho"]
-        h = T.depth(x, t)
-        lo, hi = T.shoreline(t)
         xc = (d["mass"]*x).sum()/d["mass"].sum()
+        if dim == 1:
+            h = T.depth(x, t)
+            lo, hi = T.shoreline(t)
+            shore = max(abs(x.min() - lo), abs(x.max() - hi))
+        else:
+            y = d["positions"][:, 1]
+            h = T.depth(x, t, y)
+            # the outermost particle of each of 72 sectors about the exact
+            # centre against the exact radius a
+            rr = np.hypot(x - 0.5*T.L - T.shift(t), y - 0.5*T.L)
+            k = ((np.arctan2(y - 0.5*T.L, x - 0.5*T.L - T.shift(t)) + np.pi)/(2*np.pi)*72).astype(int) % 72
+            outer = np.full(72, -np.inf)
+            np.maximum.at(outer, k, rr)
+            shore = np.abs(outer[np.isfinite(outer)] - T.A).max()
         r["times"].append(t)
         r["L1"].append(float((V*np.abs(d["depth"] - h)).sum()/(V*h).sum()))
-        r["shoreline"].append(float(max(abs(x.min() - lo), abs(x.max() - hi))))
+        r["shoreline"].append(float(shore))
         r["xc"].append(float(xc - 0.5*T.L))
         r["centre"].append(float(abs(xc - 0.5*T.L - T.shift(t))))
         r["spuriousVelocity"].append(float(np.abs(d["U"][:, 0] - T.velocity(t)).max()/uAmp))
@@ -76,19 +101,19 @@ def main():
     r["amplitude"] = float(abs(0.5*(max(r["xc"][i] for i in np.where(last)[0])
                                     - min(r["xc"][i] for i in np.where(last)[0])) - T.S0)/T.S0)
     te, e, k = energies(a.case)
-    kMax = 0.5*1000*(4*T.A*T.H0/3)*uAmp**2
+    kMax = 0.5*1000*T.lens_mass(dim)*uAmp**2
     r["energyTimes"] = te.tolist()
     r["energyDrift"] = float(np.abs(e - e[0]).max()/kMax)
     r["kineticMaxRatio"] = float(k.max()/kMax)
     r["periods"] = float(times[-1]/T.PERIOD)
     n = len(c.cloud(c.times()[0], ["mass"])["mass"])
-    print("thackerBasin (%d particles, %.2f periods of %.4f s): depth L1 max %.3e, shoreline error max %.4f m,"
+    print("thackerBasin, %d-D (%d particles, %.2f periods of %.4f s): depth L1 max %.3e, shoreline error max %.4f m,"
           " centre error max %.2e m, amplitude change %.2e of s0, spurious velocity max %.3f of s0 omega,"
           " energy drift %.2e of the largest kinetic energy (kinetic energy at most %.4f of it)"
-          % (n, r["periods"], T.PERIOD, max(r["L1"]), max(r["shoreline"]), max(r["centre"]),
+          % (dim, n, r["periods"], T.PERIOD, max(r["L1"]), max(r["shoreline"]), max(r["centre"]),
              r["amplitude"], max(r["spuriousVelocity"]), r["energyDrift"], r["kineticMaxRatio"]))
     checks = []
-    for key, bar in BARS.items():
+    for key, bar in bars.items():
         v = r[key] if not isinstance(r[key], list) else max(r[key])
         checks.append(("max %s below %.2g" % (key, bar), v < bar, v))
     with open(os.path.join(a.case, "validation.json"), "w") as f:
@@ -103,13 +128,17 @@ def main():
             t = float(tn)
             d = c.cloud(tn, ["depth"])
             x = d["positions"][:, 0]
+            if dim == 2:
+                row = np.abs(d["positions"][:, 1] - 0.5*T.L) < 0.011    # the rows next to y = L/2
+                x = x[row]
+                d = {"depth": d["depth"][row]}
             l, = ax[0].plot(x, T.bed(x) + d["depth"], ".", ms=2, label="t = %.2f s" % t)
             wet = T.depth(xs, t) > 0
             ax[0].plot(xs[wet], T.eta(xs[wet], t), "-", color=l.get_color(), lw=0.8)
         ax[0].plot(xs, T.bed(xs), "k-", lw=1)
         ax[0].set_ylim(-0.6, 0.4)
         ax[0].set_xlabel("x [m]")
-        ax[0].set_ylabel("eta [m] (dots SPH, lines exact)")
+        ax[0].set_ylabel("eta [m] (dots SPH, lines exact)" + ("" if dim == 1 else ", y = L/2"))
         ax[0].legend(fontsize=7)
         ax[1].plot(times, r["xc"], ".", label="SPH centre of mass - L/2")
         tt = np.linspace(0, times[-1], 600)
