@@ -1,7 +1,7 @@
 #!/bin/bash
 # Bed elevation, fast variants of lakeAtRest and thackerBasin: the 1-D bump
 # and step relaxed to rest and run for 5 s, the 2-D hill at dx = 0.2 for
-# 4 s (max |u|/sqrt(g d), max |eta - eta0|/d against bars), Thacker's lens
+# 5 s (max |u|/sqrt(g d), max |eta - eta0|/d against bars), Thacker's lens
 # for one period (depth L1, shoreline, centre, energy drift); and that the
 # checks bite: the same set-ups run over a flat bed (the bed term gone)
 # must move and fail them
@@ -18,6 +18,7 @@ cp "$tut"/lakeAtRest/*.py "$lake/"
 setEntry "$lake/bump/system/controlDict" endTime 5
 setEntry "$lake/step/system/controlDict" endTime 5
 setEntry "$lake/hill/system/sphSetParticlesDict" dx 0.2
+setEntry "$lake/hill/system/controlDict" endTime 5
 for c in bump step hill
 do
     solve "$lake/$c" || exit 1
@@ -30,9 +31,9 @@ grep -q "(converged)" "$lake/bump/log.sphSetParticles" \
 /usr/bin/python3 - "$lake" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1] + "/validation.json"))["hill"]
-for key, bar in (("speed", 8e-5), ("eta", 5e-3)):
+for key, bar in (("speed", 9e-5), ("eta", 4.7e-3)):
     v = r["max_" + key]
-    print("%s 15-bed: hill (dx 0.2, 4 s): max %s below %g (%.3e)" % ("PASS" if v < bar else "FAIL", key, bar, v))
+    print("%s 15-bed: hill (dx 0.2, 5 s): max %s below %g (%.3e)" % ("PASS" if v < bar else "FAIL", key, bar, v))
 PY
 
 # The checks bite: the bump's set-up (depth = eta - b) run over a flat bed
