@@ -2,7 +2,8 @@
 # Bed elevation, fast variants of lakeAtRest and thackerBasin: the 1-D bump
 # and step relaxed to rest and run for 5 s, the 2-D hill at dx = 0.2 for
 # 5 s (max |u|/sqrt(g d), max |eta - eta0|/d against bars), Thacker's lens
-# for one period (depth L1, shoreline, centre, energy drift); and that the
+# for one period (depth L1, shoreline, centre, energy drift), massIterations
+# (the density solution reproduces the prescribed depth); and that the
 # checks bite: the same set-ups run over a flat bed (the bed term gone)
 # must move and fail them
 . "$(dirname "$0")/lib.sh" "$1"
@@ -34,6 +35,24 @@ r = json.load(open(sys.argv[1] + "/validation.json"))["hill"]
 for key, bar in (("speed", 9e-5), ("eta", 4.7e-3)):
     v = r["max_" + key]
     print("%s 15-bed: hill (dx 0.2, 5 s): max %s below %g (%.3e)" % ("PASS" if v < bar else "FAIL", key, bar, v))
+PY
+
+# massIterations: the masses make the density solution the prescribed depth
+m="$runDir/massIterations/bump"
+newCase shallowWater/lakeAtRest/bump "$m"
+/usr/bin/python3 "$tut/lakeAtRest/makeBed.py" "$m" bump
+foamDictionary -entry relaxation -remove "$m/system/sphSetParticlesDict" > /dev/null
+setEntry "$m/system/sphSetParticlesDict" massIterations 20
+(cd "$m" && runApplication blockMesh && runApplication sphSetParticles) \
+    || { fail "massIterations set-up"; exit 1; }
+/usr/bin/python3 - "$m/log.sphSetParticles" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+before = float(re.search(r"lattice masses (\S+)", text).group(1))
+after = float(re.search(r"iteration 20: (\S+)", text).group(1))
+ok = before > 1e-3 and after < 2e-5
+print("%s 15-bed: massIterations 20 on the bump: max |d_SPH - d|/d_max from %.2e (lattice masses) to %.2e"
+      % ("PASS" if ok else "FAIL", before, after))
 PY
 
 # The checks bite: the bump's set-up (depth = eta - b) run over a flat bed

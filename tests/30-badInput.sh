@@ -629,6 +629,12 @@ badRun "sphSetParticlesDict: lattise (misspelt)" sphSetParticles sphSetParticles
 newMistake "$b1e"; setEntry "$setd" massFrom volume
 badRun "sphSetParticlesDict: massFrom volume (unknown)" sphSetParticles sphSetParticlesDict massFrom
 
+newMistake "$b1e"; setEntry "$setd" massIterations -1
+badRun "sphSetParticlesDict: massIterations -1" sphSetParticles sphSetParticlesDict massIterations
+
+newMistake "$b1e"; setEntry "$setd" massIterations 2.5
+badRun "sphSetParticlesDict: massIterations 2.5 (not a label)" sphSetParticles sphSetParticlesDict massIterations
+
 newMistake "$b1e"; setEntry "$setd" wallClearance 20
 badRun "sphSetParticlesDict: wallClearance 20" sphSetParticles sphSetParticlesDict wallClearance
 
