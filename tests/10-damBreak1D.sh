@@ -12,4 +12,5 @@ setEntry "$c/system/controlDict" endTime 0.65
 solve "$c" || exit 1
 grep -q "wall crossings      0" "$c/log.vhSPHFoam" && pass "solver reports no wall crossing" \
     || fail "solver reports wall crossings"
-/usr/bin/python3 "$c/validate.py" --case "$c" --assert
+/usr/bin/python3 "$c/validate.py" --case "$c" --assert --bars 0.009 0.009 0.0023
+/usr/bin/python3 "$VHSPH_TOP/tests/scripts/energyBudget.py" "$c/log.vhSPHFoam" 2.4e-5 "damBreak1D"

@@ -12,13 +12,14 @@ cp -r "$c"/system "$c"/constant "$c"/0 "$c/constantH/"
 setEntry "$c/constantH/constant/sphProperties" smoothingLength constant
 (cd "$c/constantH" && runApplication vhSPHFoam) || { fail "constant-h run"; exit 1; }
 /usr/bin/python3 "$c/validate.py" --case "$c" --assert
+/usr/bin/python3 "$VHSPH_TOP/tests/scripts/energyBudget.py" "$c/log.vhSPHFoam" 4.4e-4 "circularDamDry"
 # the variable-h depth against the radial solution
 /usr/bin/python3 - "$c" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1] + "/validation.json"))
 l1 = r["variable"]["L1"]
-ok = all(e < 0.05 for e in l1) and l1[-1] < 0.01
-print("%s circularDamDry: variable-h depth L1 against the radial solution below 5%% (1%% at 0.6 s): %s"
+ok = all(e < b for e, b in zip(l1, (0.028, 0.0125, 0.0066, 0.0043, 0.0022)))
+print("%s circularDamDry: variable-h depth L1 against the radial solution below 1.5 times the errors measured (2.8%%, 1.25%%, 0.66%%, 0.43%%, 0.22%% at 0.1-0.6 s): %s"
       % ("PASS" if ok else "FAIL", " ".join("%.2e" % e for e in l1)))
 c = r["constant"]["L1"]
 print("INFO circularDamDry: constant-h depth L1: " + " ".join("%.2e" % e for e in c))

@@ -22,6 +22,9 @@ do
     setEntry "$c/system/sphSetParticlesDict" regions.downstream.depth $r
     solve "$c" || continue
     /usr/bin/python3 "$c/validate.py" --case "$c" --assert
+    # budget closes to 4.5e-6 (0.1), 1.5e-5 (0.01) measured
+    /usr/bin/python3 "$VHSPH_TOP/tests/scripts/energyBudget.py" "$c/log.vhSPHFoam" 2.2e-5 \
+        "damBreakWet1D h1/h0 $r (riemann)"
 done
 
 # The equal-mass lattices: the masses are one value, the spacings dx in the

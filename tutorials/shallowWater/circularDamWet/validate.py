@@ -32,6 +32,10 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--case", default=".")
     ap.add_argument("--assert", dest="check", action="store_true")
+    ap.add_argument("--bars", nargs="+", type=float, default=[0.03],
+                    help="bars of the depth L1 (of the outer depth) at each time, or one for "
+                         "all (the tutorial's 3%%; the fast variant of tests/12 passes about "
+                         "1.5 times its own errors)")
     ap.add_argument("--plots", action="store_true")
     a = ap.parse_args()
 
@@ -106,14 +110,15 @@ def main():
                                       extent=3.5, vmin=0.35, vmax=0.7)
 
     if a.check:
-        checks = [("depth L1 at t = %.1f s below 3%% of the outer depth" % t, l1 < 0.03, l1)
-                  for t, l1 in zip(TIMES, res["L1"])]
+        bars = a.bars if len(a.bars) == len(TIMES) else [a.bars[0]]*len(TIMES)
+        checks = [("depth L1 at t = %.1f s below %g%% of the outer depth" % (t, 100*b), l1 < b, l1)
+                  for t, l1, b in zip(TIMES, res["L1"], bars)]
         checks.append(("mass exact (1e-14), no particle lost",
                        res["massRelChange"] < 1e-14 and len(set(counts)) == 1, res["massRelChange"]))
         checks.append(("no particle beyond the outer wall", rmax <= R2, rmax - R2))
-        for t, l1 in zip(TIMES, res.get("meshL1", [])):
-            checks.append(("depth on the mesh: L1 at t = %.1f s below 3%% of the outer depth" % t,
-                           l1 < 0.03, l1))
+        for t, l1, b in zip(TIMES, res.get("meshL1", []), bars):
+            checks.append(("depth on the mesh: L1 at t = %.1f s below %g%% of the outer depth" % (t, 100*b),
+                           l1 < b, l1))
         return vhsphcase.report_checks("circularDamWet", checks)
     return 0
 

@@ -219,6 +219,11 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--case", default=".")
     ap.add_argument("--assert", dest="check", action="store_true")
+    ap.add_argument("--bars", nargs=3, type=float, metavar=("DEPTH", "VELOCITY", "L1"),
+                    default=[0.02, 0.03, 0.01],
+                    help="bars of the gate depth and velocity errors and the profile L1 "
+                         "(defaults for the tutorial; the fast variant of tests/10 passes "
+                         "about 1.5 times its own errors)")
     ap.add_argument("--plots", action="store_true")
     ap.add_argument("--convergence", nargs="+")
     a = ap.parse_args()
@@ -253,11 +258,12 @@ def main():
 
     if a.check:
         checks = [
-            ("depth at the gate within 2% of 4/9 h0 over 0.1-0.55 s", gate["depthMaxRelError"] < 0.02,
-             gate["depthMaxRelError"]),
-            ("velocity at the gate within 3% of 2/3 c0 over 0.1-0.55 s", gate["velocityMaxRelError"] < 0.03,
-             gate["velocityMaxRelError"]),
-            ("profile L1 at t = 0.6 s below 1% of h0", r["profile"]["L1"] < 0.01, r["profile"]["L1"]),
+            ("depth at the gate within %g%% of 4/9 h0 over 0.1-0.55 s" % (100*a.bars[0]),
+             gate["depthMaxRelError"] < a.bars[0], gate["depthMaxRelError"]),
+            ("velocity at the gate within %g%% of 2/3 c0 over 0.1-0.55 s" % (100*a.bars[1]),
+             gate["velocityMaxRelError"] < a.bars[1], gate["velocityMaxRelError"]),
+            ("profile L1 at t = 0.6 s below %g%% of h0" % (100*a.bars[2]),
+             r["profile"]["L1"] < a.bars[2], r["profile"]["L1"]),
             ("mass exact (1e-14) and no particle lost", r["mass"]["maxRelChange"] < 1e-14
              and len(set(r["mass"]["particles"])) == 1, r["mass"]["maxRelChange"]),
             ("no wall crossing (x >= 0 at every write)", r["minX"] >= 0, r["minX"]),

@@ -129,15 +129,18 @@ void Foam::sphCase::start()
     }
     Info<< nl;
 
-    sphRunChecks::checkInitialCloud
-    (
-        model, cells_.findCells(cloud.position),
-        io_.cloudDir(runTime_.timeName()), mesh_.bounds(), nTotal
-    );
-
     dictionary stateDict;
     const bool haveState =
         returnReduce(io_.readState(timeName, stateDict), andOp<bool>());
+
+    // (a restart goes on from particles that came near a wall in the run:
+    // only a set-up's particles must keep clear of the walls)
+    sphRunChecks::checkInitialCloud
+    (
+        model, cells_.findCells(cloud.position),
+        io_.cloudDir(runTime_.timeName()), mesh_.bounds(), nTotal,
+        !haveState
+    );
     if (returnReduce(in.restartable, andOp<bool>()) && haveState)
     {
         // Continue exactly: the written state, nothing re-solved, the

@@ -122,7 +122,8 @@ void Foam::sphRunChecks::checkInitialCloud
     const labelList& cells,
     const fileName& dir,
     const boundBox& meshBounds,
-    const label nTotal
+    const label nTotal,
+    const bool setUp
 )
 {
     const sphCloud& cloud = model.cloud();
@@ -194,7 +195,7 @@ void Foam::sphRunChecks::checkInitialCloud
         // (and the gamma correction at a distance of 0), and the first
         // steps collapse
         const sphWalls& walls = model.walls();
-        const scalar ratio = sphWalls::minClearance();
+        const scalar ratio = setUp ? sphWalls::minClearance() : 0;
         label worst = -1, worstWall = -1;
         scalar worstDistance = GREAT, worstSpacing = 1;
         auto consider = [&](const label i, const label w, const scalar y)

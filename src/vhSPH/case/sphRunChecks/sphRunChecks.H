@@ -129,14 +129,16 @@ public:
             //- processors): masses and densities positive, every particle
             //- inside the mesh (cells >= 0), none behind a wall and none on
             //- a wall (closer than sphWalls::minClearance() of its
-            //- spacing).  FatalError naming the file, the particle, the wall
+            //- spacing; only for a set-up's cloud, setUp, not a restart).
+            //- FatalError naming the file, the particle, the wall
             static void checkInitialCloud
             (
                 const sphModel& model,
                 const labelList& cells,
                 const fileName& dir,
                 const boundBox& meshBounds,
-                const label nTotal
+                const label nTotal,
+                const bool setUp = true
             );
 
             //- Bytes a particle needs at the peak of a run: its fields,
