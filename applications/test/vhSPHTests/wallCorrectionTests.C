@@ -81,6 +81,41 @@ scalar bruteForceGamma(const sphKernel& k, const scalar eps)
     return sum;
 }
 
+
+//- Brute force: gamma'(eps), the integral of W (h = 1) over the wall's
+//  plane at distance eps (the derivative of the half-space integral with
+//  respect to its bound): 1-D W(eps); 2-D the line integral
+//  int W(sqrt(eps^2 + t^2)) dt; 3-D int 2 pi rho W(sqrt(eps^2 + rho^2)) drho.
+//  Independent of gamma and of its table.
+scalar bruteForceGammaPrime(const sphKernel& k, const scalar eps)
+{
+    using constant::mathematical::pi;
+    const label d = k.dim();
+    const scalar e = mag(eps);
+    if (e >= 2) return 0;
+    if (d == 1) return k.W(e, 1);
+    const gaussLegendre rule(32);
+    // t from 0 to sqrt(4 - e^2), split where r = 1; t = tMax u (2 - u) style
+    // substitution is not needed: the integrand is smooth but for the kinks
+    const scalar tMax = std::sqrt(4 - e*e);
+    const scalar tOne = e < 1 ? std::sqrt(1 - e*e) : 0;
+    auto integrand = [&](const scalar t)
+    {
+        const scalar r = std::sqrt(e*e + t*t);
+        return d == 2 ? 2*k.W(r, 1) : 2*pi*t*k.W(r, 1);
+    };
+    // near t = tMax, W ~ (2 - r)^k: substitute t = tMax - (tMax - lo) u^2
+    scalar sum = 0;
+    if (tOne > 0) sum += rule.integrate(integrand, 0, tOne, 16);
+    const scalar lo = tOne;
+    auto mapped = [&](const scalar u)
+    {
+        return integrand(tMax - (tMax - lo)*u*u)*2*(tMax - lo)*u;
+    };
+    sum += rule.integrate(mapped, 0, 1, 16);
+    return sum;
+}
+
 } // End anonymous namespace
 
 
@@ -190,6 +225,27 @@ TEST_CASE("exact gamma equals a brute-force half-space integral of W", "[wallCor
             }
             INFO(name << " d=" << d << " max |gamma - brute force| = " << maxErr);
             CHECK(maxErr < 1e-8);
+        }
+    }
+}
+
+
+TEST_CASE("exact gamma' equals a brute-force integral of W over the wall's plane", "[wallCorrection]")
+{
+    const dictionary dict(makeDict("wallCorrection exact;"));
+    for (const word& name : kernelNames())
+    {
+        for (label d = 1; d <= 3; ++d)
+        {
+            autoPtr<sphKernel> k = sphKernel::New(name, d);
+            autoPtr<wallCorrection> wc = wallCorrection::New(dict, *k);
+            scalar maxErr = 0;
+            for (scalar eps = 0.01; eps < 2.05; eps += 0.0625)
+            {
+                maxErr = max(maxErr, mag(wc->gammaPrime(eps) - bruteForceGammaPrime(*k, eps)));
+            }
+            INFO(name << " d=" << d << " max |gamma' - brute force| = " << maxErr);
+            CHECK(maxErr < 1e-7);
         }
     }
 }
