@@ -30,8 +30,6 @@ n = min(len(times), len(dissipated), len(total))
 if n < 2:
     print("FAIL %s: fewer" % name + " than two totals in %s" % log)
     sys.exit(1)
-    print("FAIL energy budget: fewer than two totals in %s" % log)
-    sys.exit(1)
 mechanical = [total[k] - dissipated[k] for k in range(n)]
 e0 = abs(mechanical[0]) or 1.0
 rises = max((mechanical[k] - mechanical[0])/e0 for k in range(n))

@@ -190,62 +190,66 @@ void Foam::sphRunChecks::checkInitialCloud
                 << exit(FatalError);
         }
 
-        // None on a wall: closer than a tenth of its spacing (m/rho)^(1/d)
-        // a particle meets its own mirror image, or the contact barrier
-        // (and the gamma correction at a distance of 0), and the first
-        // steps collapse
-        const sphWalls& walls = model.walls();
-        const scalar ratio = setUp ? sphWalls::minClearance() : 0;
-        label worst = -1, worstWall = -1;
-        scalar worstDistance = GREAT, worstSpacing = 1;
-        auto consider = [&](const label i, const label w, const scalar y)
+        // None on a wall, in a set-up's cloud (a restart goes on from
+        // particles that came near a wall in the run): closer than a tenth
+        // of its spacing (m/rho)^(1/d) a particle meets its own mirror
+        // image, or the contact barrier (and the gamma correction at a
+        // distance of 0), and the first steps collapse
+        if (setUp)
         {
-            const scalar spacing =
-                std::pow(cloud.mass[i]/cloud.density[i], 1.0/model.dim());
-            if
-            (
-                y < ratio*spacing
-             && (worst < 0 || y/spacing < worstDistance/worstSpacing)
-            )
+            const sphWalls& walls = model.walls();
+            const scalar ratio = sphWalls::minClearance();
+            label worst = -1, worstWall = -1;
+            scalar worstDistance = GREAT, worstSpacing = 1;
+            auto consider = [&](const label i, const label w, const scalar y)
             {
-                worst = i;
-                worstWall = w;
-                worstDistance = y;
-                worstSpacing = spacing;
-            }
-        };
-        for (label i = 0; i < n; ++i)
-        {
-            for (label k = contacts.offsets[i]; k < contacts.offsets[i + 1]; ++k)
-            {
-                consider(i, contacts.wall[k], contacts.distance[k]);
-            }
-        }
-        forAll(walls, w)
-        {
-            if (walls[w].isMirror() || walls[w].ghostMirror())
-            {
-                for (label i = 0; i < n; ++i)
+                const scalar spacing =
+                    std::pow(cloud.mass[i]/cloud.density[i], 1.0/model.dim());
+                if
+                (
+                    y < ratio*spacing
+                 && (worst < 0 || y/spacing < worstDistance/worstSpacing)
+                )
                 {
-                    consider(i, w, sphWalls::mirrorDistance(walls[w], cloud.position[i]));
+                    worst = i;
+                    worstWall = w;
+                    worstDistance = y;
+                    worstSpacing = spacing;
+                }
+            };
+            for (label i = 0; i < n; ++i)
+            {
+                for (label k = contacts.offsets[i]; k < contacts.offsets[i + 1]; ++k)
+                {
+                    consider(i, contacts.wall[k], contacts.distance[k]);
                 }
             }
-        }
-        if (worst >= 0)
-        {
-            FatalErrorInFunction
-                << "Particle " << cloud.id[worst] << " at "
-                << cloud.position[worst] << " (" << dir/"positions" << ") is"
-                << " on wall '" << walls[worstWall].name()
-                << "' (constant/sphWalls): " << worstDistance << " from it,"
-                << " less than " << ratio << " of its spacing "
-                << worstSpacing << " ((m/rho)^(1/d)); it would meet its own"
-                << " mirror image or the wall's contact barrier, and the"
-                << " time step would collapse" << nl
-                << "    Leave a clearance between the particles and the walls:"
-                << " wallClearance in system/sphSetParticlesDict (sites closer"
-                << " than " << ratio << " dx are always left empty), or move"
-                << " the particle" << nl << exit(FatalError);
+            forAll(walls, w)
+            {
+                if (walls[w].isMirror() || walls[w].ghostMirror())
+                {
+                    for (label i = 0; i < n; ++i)
+                    {
+                        consider(i, w, sphWalls::mirrorDistance(walls[w], cloud.position[i]));
+                    }
+                }
+            }
+            if (worst >= 0)
+            {
+                FatalErrorInFunction
+                    << "Particle " << cloud.id[worst] << " at "
+                    << cloud.position[worst] << " (" << dir/"positions" << ") is"
+                    << " on wall '" << walls[worstWall].name()
+                    << "' (constant/sphWalls): " << worstDistance << " from it,"
+                    << " less than " << ratio << " of its spacing "
+                    << worstSpacing << " ((m/rho)^(1/d)); it would meet its own"
+                    << " mirror image or the wall's contact barrier, and the"
+                    << " time step would collapse" << nl
+                    << "    Leave a clearance between the particles and the walls:"
+                    << " wallClearance in system/sphSetParticlesDict (sites closer"
+                    << " than " << ratio << " dx are always left empty), or move"
+                    << " the particle" << nl << exit(FatalError);
+            }
         }
     }
 }

@@ -22,13 +22,31 @@ namespace dissipationModels
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::dissipationModels::artificialViscosity::artificialViscosity(const dictionary& dict)
+Foam::dissipationModels::artificialViscosity::artificialViscosity
+(
+    const dictionary& dict,
+    const scalar alphaDefault,
+    const scalar betaDefault,
+    const bool signalVelocity
+)
 :
-    alpha_(sphDict::getNonNegative(dict, "alpha")),
-    beta_(sphDict::getNonNegativeOrDefault(dict, "beta", 0))
+    alpha_
+    (
+        alphaDefault < 0
+      ? sphDict::getNonNegative(dict, "alpha")
+      : sphDict::getNonNegativeOrDefault(dict, "alpha", alphaDefault)
+    ),
+    beta_(sphDict::getNonNegativeOrDefault(dict, "beta", betaDefault)),
+    signalVelocity_(signalVelocity)
 {
     sphDict::checkKeywords(dict, {"type", "alpha", "beta"});
 }
+
+
+Foam::dissipationModels::artificialViscosity::artificialViscosity(const dictionary& dict)
+:
+    artificialViscosity(dict, -1, 0, false)
+{}
 
 
 // ************************************************************************* //

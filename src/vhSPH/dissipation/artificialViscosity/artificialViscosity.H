@@ -49,10 +49,29 @@ class artificialViscosity
 :
     public sphDissipation
 {
-    // Private Data
+protected:
+
+    // Protected Data
 
         const scalar alpha_;
         const scalar beta_;
+
+        //- Monaghan's (1997) signal-velocity form (riemann) instead of
+        //- his 1992 form
+        const bool signalVelocity_;
+
+
+    // Protected Constructors
+
+        //- From the coefficients of dict with these defaults (alpha
+        //- required when alphaDefault < 0), for the derived forms
+        artificialViscosity
+        (
+            const dictionary& dict,
+            const scalar alphaDefault,
+            const scalar betaDefault,
+            const bool signalVelocity
+        );
 
 
 public:
@@ -95,12 +114,13 @@ public:
             pairViscosity c;
             c.alpha = alpha_;
             c.beta = beta_;
+            c.signalVelocity = signalVelocity_;
             return c;
         }
 
         virtual string description() const
         {
-            return "artificialViscosity, alpha = " + Foam::name(alpha_)
+            return word(type()) + ", alpha = " + Foam::name(alpha_)
                 + ", beta = " + Foam::name(beta_);
         }
 };

@@ -5,7 +5,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "riemann.H"
-#include "sphDictionaryChecks.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -24,11 +23,8 @@ namespace dissipationModels
 
 Foam::dissipationModels::riemann::riemann(const dictionary& dict)
 :
-    alpha_(sphDict::getNonNegativeOrDefault(dict, "alpha", 1)),
-    beta_(sphDict::getNonNegativeOrDefault(dict, "beta", 2))
-{
-    sphDict::checkKeywords(dict, {"type", "alpha", "beta"});
-}
+    artificialViscosity(dict, 1, 2, true)
+{}
 
 
 // ************************************************************************* //

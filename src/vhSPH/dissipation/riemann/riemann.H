@@ -11,10 +11,11 @@ Description
     artificial viscosity of Monaghan (1997), modelled on Riemann solvers
     (signalVelocityPi.H), as a pair force along the line of centres: linear
     and angular momentum are kept, energy only removed (the rate is counted
-    in the energy budget), and only approaching pairs feel it.  A wet-bed
-    dam break (Stoker's problem) runs with it at any depth ratio where
-    Monaghan's 1992 form at alpha 0.1 lets particles pass through each
-    other at the bore.
+    in the energy budget), and only approaching pairs feel it.  The pair
+    loops are artificialViscosity's, with the signal-velocity Pi.  With
+    equal masses, the wet-bed dam break (Stoker's problem, damBreakWet1D)
+    runs with it at every h1/h0 from 0.01 to 0.9; Monaghan's 1992 form at
+    alpha 0.1 gives errors 4.6 (depth) and 6.6 (velocity) times larger.
 
     \verbatim
         dissipation
@@ -33,7 +34,7 @@ SourceFiles
 #ifndef vhSPH_riemannDissipation_H
 #define vhSPH_riemannDissipation_H
 
-#include "sphDissipation.H"
+#include "artificialViscosity.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -48,14 +49,8 @@ namespace dissipationModels
 
 class riemann
 :
-    public sphDissipation
+    public artificialViscosity
 {
-    // Private Data
-
-        const scalar alpha_;
-        const scalar beta_;
-
-
 public:
 
     //- Runtime type information
@@ -64,47 +59,12 @@ public:
 
     // Constructors
 
+        //- alpha 1 and beta 2 by default, the signal-velocity form
         explicit riemann(const dictionary& dict);
 
 
     //- Destructor
     virtual ~riemann() = default;
-
-
-    // Member Functions
-
-        virtual scalar addAcceleration
-        (
-            const sphInteractions& interactions,
-            const sphCloud& cloud,
-            const neighbourSearch& neighbours,
-            const sphGhosts& ghosts,
-            const vectorField& U,
-            vectorField& accel,
-            const haloFill& fillHalo
-        ) const
-        {
-            return interactions.artificialViscosity
-            (
-                cloud, neighbours, ghosts, pairViscosityCoeffs(), U, accel
-            );
-        }
-
-        //- Evaluated in the loop of the internal forces
-        virtual pairViscosity pairViscosityCoeffs() const
-        {
-            pairViscosity c;
-            c.alpha = alpha_;
-            c.beta = beta_;
-            c.signalVelocity = true;
-            return c;
-        }
-
-        virtual string description() const
-        {
-            return "riemann (signal velocity), alpha = " + Foam::name(alpha_)
-                + ", beta = " + Foam::name(beta_);
-        }
 };
 
 
