@@ -192,46 +192,12 @@ scalar forceEnergyMismatch
     const scalar delta
 )
 {
-    sphModel& model = tm();
-    sphCloud& cloud = tm.cloud();
-    const label dim = model.dim();
-
     auto energy = [&]()
     {
-        const sphModel::totals t = model.computeTotals();
+        const sphModel::totals t = tm().computeTotals();
         return t.internal + t.potential + t.wallContact;
     };
-
-    const scalarField guess(cloud.density);
-    model.initialise();
-    const vectorField T(-cloud.mass*cloud.acceleration);
-    scalar maxT = 0;
-    forAll(T, i) maxT = max(maxT, mag(T[i]));
-
-    scalar worst = 0;
-    for (const label i : probe)
-    {
-        for (label k = 0; k < dim; ++k)
-        {
-            scalar e[2];
-            for (label s = 0; s < 2; ++s)
-            {
-                cloud.density = guess;
-                const point saved = cloud.position[i];
-                cloud.position[i][k] += (s == 0 ? delta : -delta);
-                model.initialise();
-                e[s] = energy();
-                cloud.position[i] = saved;
-            }
-            const scalar fd = (e[0] - e[1])/(2*delta);
-            worst = max(worst, mag(fd - T[i][k])/maxT);
-            INFO("particle " << i << " dir " << k << " T " << T[i][k] << " FD " << fd);
-            CHECK(mag(fd - T[i][k]) < 1e-6*maxT);
-        }
-    }
-    cloud.density = guess;
-    model.initialise();
-    return worst;
+    return vhSPHTest::forceEnergyMismatch(tm, probe, delta, energy, true);
 }
 
 

@@ -22,7 +22,7 @@ using namespace vhSPHTest;
 namespace
 {
 
-//- Largest |FD - T| over max |T|, over a set of particles and directions
+//- Largest |FD - T| over max |T| for the internal energy (g = 0 here)
 scalar forceEnergyMismatch
 (
     testModel& tm,
@@ -30,40 +30,10 @@ scalar forceEnergyMismatch
     const scalar delta
 )
 {
-    sphModel& model = tm();
-    sphCloud& cloud = tm.cloud();
-    const label dim = model.dim();
-
-    // The same first guess (and so, for constant h, the same h) every time
-    const scalarField guess(cloud.density);
-    model.initialise();
-    const vectorField T(-cloud.mass*cloud.acceleration);   // g = 0 here
-    scalar maxT = 0;
-    forAll(T, i) maxT = max(maxT, mag(T[i]));
-
-    scalar worst = 0;
-    for (const label i : probe)
-    {
-        for (label k = 0; k < dim; ++k)
-        {
-            scalar energy[2];
-            for (label s = 0; s < 2; ++s)
-            {
-                cloud.density = guess;
-                const point saved = cloud.position[i];
-                cloud.position[i][k] += (s == 0 ? delta : -delta);
-                model.initialise();
-                energy[s] = model.internalEnergy();
-                cloud.position[i] = saved;
-            }
-            const scalar fd = (energy[0] - energy[1])/(2*delta);
-            worst = max(worst, mag(fd - T[i][k])/maxT);
-            INFO("particle " << i << " dir " << k << " T " << T[i][k] << " FD " << fd);
-            CHECK(mag(fd - T[i][k]) < 1e-6*maxT);
-        }
-    }
-    cloud.density = guess;
-    return worst;
+    return vhSPHTest::forceEnergyMismatch
+    (
+        tm, probe, delta, [&]() { return tm().internalEnergy(); }, false
+    );
 }
 
 

@@ -48,6 +48,61 @@ struct testModel
 };
 
 
+//- Largest |FD - T| over max |T|, T = -m a, FD the central difference
+//  (step delta) of energy() over the given particles and directions, each
+//  also CHECKed to 1e-6 max |T|; every evaluation from the same first
+//  guess of the density (so, for constant h, the same h); the model
+//  solved again at the end when reinitialise
+template<class EnergyFunction>
+scalar forceEnergyMismatch
+(
+    testModel& tm,
+    const labelList& probe,
+    const scalar delta,
+    const EnergyFunction& energy,
+    const bool reinitialise
+)
+{
+    sphModel& model = tm();
+    sphCloud& cloud = tm.cloud();
+    const label dim = model.dim();
+
+    const scalarField guess(cloud.density);
+    model.initialise();
+    const vectorField T(-cloud.mass*cloud.acceleration);
+    scalar maxT = 0;
+    forAll(T, i) maxT = max(maxT, mag(T[i]));
+
+    scalar worst = 0;
+    for (const label i : probe)
+    {
+        for (label k = 0; k < dim; ++k)
+        {
+            scalar e[2];
+            for (label s = 0; s < 2; ++s)
+            {
+                cloud.density = guess;
+                const point saved = cloud.position[i];
+                cloud.position[i][k] += (s == 0 ? delta : -delta);
+                model.initialise();
+                e[s] = energy();
+                cloud.position[i] = saved;
+            }
+            const scalar fd = (e[0] - e[1])/(2*delta);
+            worst = max(worst, mag(fd - T[i][k])/maxT);
+            INFO("particle " << i << " dir " << k << " T " << T[i][k] << " FD " << fd);
+            CHECK(mag(fd - T[i][k]) < 1e-6*maxT);
+        }
+    }
+    cloud.density = guess;
+    if (reinitialise)
+    {
+        model.initialise();
+    }
+    return worst;
+}
+
+
 //- Fill a cloud with a square lattice of nx x ny (x nz) particles of
 //  spacing dx from origin + dx/2, density rho, optionally perturbed by
 //  amplitude*dx at random
