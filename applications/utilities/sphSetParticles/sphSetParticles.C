@@ -317,7 +317,11 @@ void checkOtherTimes(const Time& runTime)
 }
 
 
-//- Whether each site lies nearer than its clearance to a wall, or behind it
+//- Whether each site lies nearer than its clearance to a wall, or behind it;
+//- a site at the clearance exactly is kept (a round-off margin: a polar ring
+//- at dx/2 from a circle wall kept only in part left a pond with holes at
+//- its edge, which did not stay at rest; a stretch that ends at a wall keeps
+//- its end sites)
 boolList nearWalls
 (
     const sphWalls& walls,
@@ -330,7 +334,7 @@ boolList nearWalls
     {
         return near;
     }
-    const scalarField& reach = clearance;
+    const scalarField reach((1 - 1e-9)*clearance);
     wallContacts contacts;
     walls.build(sites, reach, contacts);
     forAll(sites, s)
@@ -343,7 +347,7 @@ boolList nearWalls
         {
             forAll(sites, s)
             {
-                if (sphWalls::mirrorDistance(walls[w], sites[s]) < clearance[s])
+                if (sphWalls::mirrorDistance(walls[w], sites[s]) < reach[s])
                 {
                     near[s] = true;
                 }
@@ -641,13 +645,9 @@ scalar fillEqualMassLine
         }
     }
 
-    // Walls: the clearance in units of each site's own spacing, less a
-    // round-off margin (a stretch that ends at a wall keeps its end sites)
+    // Walls: the clearance in units of each site's own spacing
     const pointField sites(std::move(lineSites));
-    const scalarField reach
-    (
-        (1 - 1e-9)*clearance*scalarField(std::move(spacing))
-    );
+    const scalarField reach(clearance*scalarField(std::move(spacing)));
     const boolList nearWall(nearWalls(model.walls(), sites, reach));
     forAll(sites, i)
     {
@@ -739,11 +739,10 @@ scalar fillEqualMassLattices
             ls.dx*std::pow(rhoMax/regions[ri].rho(0), 1.0/dim);
         const particleLattice lattice(dim, ls.type, spacing, ls.origin);
         warnSeam(ls, regions[ri], spacing, model.periodic(), regionsDict);
-        // (a site at the clearance exactly is kept: round-off margin)
         fillLattice
         (
             lattice, regions[ri].bounds(), regions, ri, model, meshBounds,
-            (1 - 1e-9)*ls.clearance*spacing, filled
+            ls.clearance*spacing, filled
         );
     }
     return rhoMax*particleLattice(dim, ls.type, ls.dx, ls.origin).siteVolume();
@@ -884,13 +883,10 @@ int main(int argc, char *argv[])
     {
         boundBox all(regions[0].bounds());
         for (const sphRegion& r : regions) all.add(r.bounds());
-        // (a site at the clearance exactly is kept: round-off margin; a
-        // polar ring at dx/2 from a circle wall kept only in part left a
-        // pond with holes at its edge, which did not stay at rest)
         fillLattice
         (
             lattice, all, regions, -1, model, mesh.bounds(),
-            (1 - 1e-9)*ls.clearance*ls.dx, filled
+            ls.clearance*ls.dx, filled
         );
     }
     const label n = filled.x.size();
