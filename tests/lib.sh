@@ -44,7 +44,13 @@ newCase()
 
 setEntry()
 {
-    foamDictionary -entry "$2" -set "$3" "$1" > /dev/null
+    # Edited in a copy that is then renamed over the file: a solver running
+    # on the case (runTimeModifiable) never reads a half-written dictionary,
+    # which it would refuse with a fatal "problem while reading header"
+    # (foamDictionary -set truncates and rewrites the file in place).
+    local tmp="$1.setEntry.$$"
+    cp -p "$1" "$tmp" && foamDictionary -entry "$2" -set "$3" "$tmp" > /dev/null \
+        && mv -f "$tmp" "$1" || { rm -f "$tmp"; return 1; }
 }
 
 # A solver run that must succeed
