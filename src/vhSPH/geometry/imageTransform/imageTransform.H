@@ -67,6 +67,15 @@ struct imageTransform
         return t;
     }
 
+    //- The same map as other, to round-off (A to 1e-12, b to 1e-12 of
+    //- the larger shift, or of 1)
+    bool sameAs(const imageTransform& other) const
+    {
+        const scalar scale = max(max(mag(b), mag(other.b)), scalar(1));
+        return
+            mag(A - other.A) < 1e-12 && mag(b - other.b) < 1e-12*scale;
+    }
+
     //- This after other: x -> this(other(x))
     imageTransform after(const imageTransform& other) const
     {

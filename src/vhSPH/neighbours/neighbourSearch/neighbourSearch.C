@@ -110,9 +110,22 @@ Foam::neighbourSearch::neighbourSearch
     {
         forAll(single, b)
         {
-            if (a != b)
+            if (a == b)
             {
-                reflections.append(single[b].after(single[a]));
+                continue;
+            }
+            // Once each: the products of two perpendicular planes in
+            // either order are the same image (counted twice, a particle
+            // in the corner had 7% too much density)
+            const imageTransform ba(single[b].after(single[a]));
+            bool known = false;
+            for (const imageTransform& r : reflections)
+            {
+                known = known || ba.sameAs(r);
+            }
+            if (!known)
+            {
+                reflections.append(ba);
             }
         }
     }

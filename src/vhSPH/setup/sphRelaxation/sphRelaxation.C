@@ -7,6 +7,7 @@
 #include "sphRelaxation.H"
 #include "sphDictionaryChecks.H"
 #include "PstreamReduceOps.H"
+#include "Random.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -15,9 +16,13 @@ Foam::sphRelaxation::sphRelaxation(const dictionary& dict)
     time_(sphDict::getPositive(dict, "time")),
     tolerance_(sphDict::getInRangeOrDefault(dict, "tolerance", 1e-4, 1e-12, 1)),
     damping_(sphDict::getPositiveOrDefault(dict, "damping", 0.1*time_)),
-    maxCo_(sphDict::getInRangeOrDefault(dict, "maxCo", 0.3, 1e-6, 1))
+    maxCo_(sphDict::getInRangeOrDefault(dict, "maxCo", 0.3, 1e-6, 1)),
+    jitter_(sphDict::getInRangeOrDefault(dict, "jitter", 0, 0, 0.25))
 {
-    sphDict::checkKeywords(dict, {"time", "tolerance", "damping", "maxCo"});
+    sphDict::checkKeywords
+    (
+        dict, {"time", "tolerance", "damping", "maxCo", "jitter"}
+    );
 }
 
 
@@ -53,6 +58,30 @@ Foam::sphRelaxation::result Foam::sphRelaxation::relax(sphModel& model) const
     cloud.velocity = Zero;
     model.distribute(true);
     model.initialise();
+
+    // Off the lattice's saddle: each particle moved by jitter times its
+    // spacing (m/rho)^(1/D), in a direction seeded by its id
+    if (jitter_ > 0)
+    {
+        for (label i = 0; i < cloud.nLocal(); ++i)
+        {
+            Random rng(1 + cloud.id[i]);
+            vector e(Zero);
+            for (direction k = 0; k < model.dim(); ++k)
+            {
+                e[k] = 2*rng.sample01<scalar>() - 1;
+            }
+            const scalar spacing =
+                std::pow
+                (
+                    cloud.mass[i]/max(cloud.density[i], VSMALL),
+                    1.0/model.dim()
+                );
+            cloud.position[i] += jitter_*spacing*e/max(mag(e), VSMALL);
+        }
+        model.distribute(true);
+        model.initialise();
+    }
 
     auto speeds = [&](scalar& vMax, scalar& cMax, scalar& kinetic)
     {

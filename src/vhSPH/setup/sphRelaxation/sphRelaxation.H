@@ -30,8 +30,20 @@ Description
             tolerance   1e-4;   // stop when max |v|, |a| h/c < tolerance max c [1e-4]
             damping     1;      // tau [s] of the weak damping [time/10]
             maxCo       0.3;    // Courant number of its steps [0.3]
+            jitter      0.05;   // first move each particle this fraction
+                                // of its spacing (m/rho)^(1/D) [0]
         }
     \endverbatim
+
+    A regular lattice is an equilibrium (every force cancels by symmetry)
+    but, of this Hamiltonian, a saddle and not a minimum of the energy: on a
+    doubly periodic square lattice at rest (cubic spline, hRatio 1.3 and 2,
+    Wendland C2 1.3 and 1.6) round-off grows by exp(3-7 t) to speeds of
+    0.03-0.09 sqrt(g d).  The damped dynamics cannot leave an equilibrium
+    where every force is zero; jitter displaces each particle in a random
+    direction (seeded by its origId, so the same for any decomposition)
+    first, and the relaxation then falls into a minimum of the energy,
+    from which the run cannot draw kinetic energy.
 
 SourceFiles
     sphRelaxation.C
@@ -60,6 +72,7 @@ class sphRelaxation
         const scalar tolerance_;
         const scalar damping_;
         const scalar maxCo_;
+        const scalar jitter_;
 
 
 public:

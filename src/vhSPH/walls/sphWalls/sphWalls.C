@@ -253,6 +253,10 @@ void Foam::sphWalls::buildGhosts
     }
     const scalar maxReach = max(reach);
     const label nW = mirrorWalls.size();
+    const label nPairs = nW*(nW - 1)/2;
+    // Two images of the images closer than this (relative to the reach)
+    // are one: the mirrors commute
+    constexpr scalar commuteTolerance = 1e-9;
 
     // In parallel blocks of particles, joined in order
     const label nBlocks = min(n, label(64));
@@ -278,6 +282,49 @@ void Foam::sphWalls::buildGhosts
                     bParent[b].append(i);
                     bJac[b].append(J);
                     bIds[b].append(idBase + ids[i]*nW + k);
+                }
+            }
+
+            // In the corner of two walls whose mirrors commute (two
+            // perpendicular planes; a circle and a plane through its
+            // centre) the images of the images close the mirrored system:
+            // G_l(G_k(x)) = G_k(G_l(x)), once, with the Jacobian
+            // dG_l/dx(G_k x) dG_k/dx(x).  Without it a particle in a
+            // right-angled corner missed 5-7% of its density and was
+            // pulled into the corner (Wendland C2, hRatio 1.3-1.6).  Walls
+            // at other angles do not commute: their corner has no exact
+            // image system, and it is left with the single images
+            label pairk = 0;
+            for (label k = 0; k < nW; ++k)
+            {
+                point gk;
+                tensor Jk;
+                scalar yk;
+                walls_[mirrorWalls[k]].mirror(x[i], gk, Jk, yk);
+                for (label l = k + 1; l < nW; ++l, ++pairk)
+                {
+                    if (!(yk >= 0 && yk < maxReach))
+                    {
+                        continue;
+                    }
+                    point gl, gkl, glk;
+                    tensor Jl, Jkl, Jlk;
+                    scalar yl, ykl, ylk;
+                    walls_[mirrorWalls[l]].mirror(x[i], gl, Jl, yl);
+                    if (!(yl >= 0 && yl < maxReach))
+                    {
+                        continue;
+                    }
+                    walls_[mirrorWalls[l]].mirror(gk, gkl, Jkl, ykl);
+                    walls_[mirrorWalls[k]].mirror(gl, glk, Jlk, ylk);
+                    if (mag(gkl - glk) > commuteTolerance*maxReach)
+                    {
+                        continue;
+                    }
+                    bPos[b].append(gkl);
+                    bParent[b].append(i);
+                    bJac[b].append(Jkl & Jk);
+                    bIds[b].append(idBase*(1 + nW) + ids[i]*nPairs + pairk);
                 }
             }
         }

@@ -159,8 +159,10 @@ public:
         //- boundary mirror, and their ids (for the search), from the
         //- particles' ids.  The reach is the largest list radius: a ghost
         //- of J lies at least J's wall distance from every particle, and
-        //- any particle I with a larger radius R_I may see it.  The ghost
-        //- ids start at idBase (default: past the largest id of x)
+        //- any particle I with a larger radius R_I may see it.  In the
+        //- corner of two walls whose mirrors commute the images of the
+        //- images are ghosts too.  The ghost ids start at idBase (default:
+        //- past the largest id of x)
         void buildGhosts
         (
             const vectorField& x,
