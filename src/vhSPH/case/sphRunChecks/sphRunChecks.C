@@ -14,9 +14,8 @@
 #include "PstreamReduceOps.H"
 #include "OSspecific.H"
 #include "Time.H"
-#include <sys/resource.h>
+#include "machineMemory.H"
 #include <unistd.h>
-#include <cstdlib>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -304,30 +303,10 @@ void Foam::sphRunChecks::checkMemory
 
     // What there is: the memory available to this machine, and any limit on
     // the address space of this process
-    scalar available = GREAT;
-    {
-        IFstream is("/proc/meminfo");
-        if (is.good())
-        {
-            string line;
-            while (is.getLine(line))
-            {
-                if (line.find("MemAvailable:") == 0)
-                {
-                    available = 1024*std::atof(line.substr(13).c_str());
-                    break;
-                }
-            }
-        }
-    }
-    scalar limit = GREAT;
-    {
-        struct rlimit lim;
-        if (getrlimit(RLIMIT_AS, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY)
-        {
-            limit = scalar(lim.rlim_cur) - addressSpace;
-        }
-    }
+    const scalar available = machineMemory::available();
+    const scalar addressSpaceLimit = machineMemory::addressSpaceLimit();
+    const scalar limit =
+        addressSpaceLimit < GREAT ? addressSpaceLimit - addressSpace : GREAT;
 
     // The processors on this machine share its memory: their needs add up
     // (every processor takes part)

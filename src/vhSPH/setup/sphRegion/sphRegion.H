@@ -31,6 +31,7 @@ SourceFiles
 #include "boundBox.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
+#include "PtrList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -117,6 +118,15 @@ public:
         (
             const word& name,
             const dictionary& dict,
+            const label dim,
+            const scalar rhoW
+        );
+
+        //- The regions of the sub-dictionaries of regionsDict, in order;
+        //- FatalIOError for an entry that is not a dictionary, or none
+        static PtrList<sphRegion> NewList
+        (
+            const dictionary& regionsDict,
             const label dim,
             const scalar rhoW
         );

@@ -35,4 +35,31 @@ Foam::autoPtr<Foam::sphRegion> Foam::sphRegion::New
 }
 
 
+Foam::PtrList<Foam::sphRegion> Foam::sphRegion::NewList
+(
+    const dictionary& regionsDict,
+    const label dim,
+    const scalar rhoW
+)
+{
+    PtrList<sphRegion> regions;
+    for (const entry& e : regionsDict)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(regionsDict)
+                << "Entry '" << e.keyword() << "' of " << regionsDict.name()
+                << " is not a region dictionary" << nl << exit(FatalIOError);
+        }
+        regions.append(New(e.keyword(), e.dict(), dim, rhoW));
+    }
+    if (regions.empty())
+    {
+        FatalIOErrorInFunction(regionsDict)
+            << "No regions in " << regionsDict.name() << nl << exit(FatalIOError);
+    }
+    return regions;
+}
+
+
 // ************************************************************************* //

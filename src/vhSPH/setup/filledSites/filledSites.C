@@ -1,0 +1,35 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+\*---------------------------------------------------------------------------*/
+
+#include "filledSites.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::filledSites::filledSites(const label nRegions)
+:
+    count(nRegions, Zero),
+    nDry(nRegions, Zero),
+    rhoMin(nRegions, GREAT),
+    rhoMax(nRegions, Zero)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::filledSites::setVelocities
+(
+    sphCloud& cloud,
+    const PtrList<sphRegion>& regions
+) const
+{
+    forAll(cloud.position, i)
+    {
+        cloud.velocity[i] = regions[owner[cloud.id[i]]].U();
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,162 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+\*---------------------------------------------------------------------------*/
+
+#include "sphSetupChecks.H"
+#include "sphCellLocator.H"
+#include "machineMemory.H"
+#include "SubList.H"
+
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * * //
+
+void Foam::sphSetupChecks::checkOtherTimes(const Time& runTime)
+{
+    // Any time but the one written to: with startFrom latestTime the start
+    // is the last result, and with startTime 0 the results come after it
+    const word start(runTime.timeName());
+    wordList others;
+    for (const instant& t : runTime.times())
+    {
+        if (t.name() != start && t.name() != runTime.constant())
+        {
+            others.append(t.name());
+        }
+    }
+    if (others.size())
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "The case holds " << others.size() << " time director"
+            << (others.size() == 1 ? "y" : "ies") << " besides the start time "
+            << start << " (startFrom/startTime of "
+            << runTime.controlDict().name() << "), from an earlier run: "
+            << flatOutput(SubList<word>(others, min(others.size(), label(8))))
+            << (others.size() > 8 ? " ..." : "") << nl
+            << "    A new initial cloud in " << start << " would be mixed"
+            << " with old results (or written over one): remove them first"
+            << " (foamListTimes -rm), or copy the case" << nl
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::sphSetupChecks::checkSites
+(
+    const dictionary& setDict,
+    const latticeSettings& settings,
+    const boundBox& box,
+    const label dim
+)
+{
+    const scalar dx = settings.dx();
+    scalar volume = 1;
+    for (label k = 0; k < dim; ++k)
+    {
+        volume *= box.span()[k] + dx;
+    }
+    const scalar siteVolume =
+        settings.hexagonal()
+      ? 0.5*std::sqrt(3.0)*sqr(dx) : std::pow(dx, dim);
+    const scalar nSites = volume/siteVolume;
+
+    // About 300 bytes a site at the peak (measured: 283 bytes a particle
+    // over 1e6 to 5e6 particles, with the sites and the cloud)
+    const scalar need = 300*nSites;
+    const scalar available =
+        min(machineMemory::available(), machineMemory::addressSpaceLimit());
+    if (nSites > 0.5*labelMax || need > available)
+    {
+        FatalIOErrorInFunction(setDict)
+            << "dx " << dx << " in " << setDict.name() << " gives about "
+            << nSites << " lattice sites in the regions' box " << box
+            << ", which need about " << need/1048576.0 << " MiB; "
+            << (nSites > 0.5*labelMax
+              ? "more than a cloud can count (labels of 32 bits)"
+              : (Foam::name(available/1048576.0) + " MiB are available").c_str())
+            << nl << "    Use a larger dx, or smaller regions" << nl
+            << exit(FatalIOError);
+    }
+}
+
+
+Foam::boolList Foam::sphSetupChecks::nearWalls
+(
+    const sphWalls& walls,
+    const pointField& sites,
+    const scalarField& clearance
+)
+{
+    boolList near(sites.size(), false);
+    if (walls.empty())
+    {
+        return near;
+    }
+    const scalarField reach((1 - 1e-9)*clearance);
+    wallContacts contacts;
+    walls.build(sites, reach, contacts);
+    forAll(sites, s)
+    {
+        near[s] = contacts.offsets[s + 1] > contacts.offsets[s];
+    }
+    for (label w = 0; w < walls.size(); ++w)
+    {
+        if (walls[w].isMirror())
+        {
+            forAll(sites, s)
+            {
+                if (sphWalls::mirrorDistance(walls[w], sites[s]) < reach[s])
+                {
+                    near[s] = true;
+                }
+            }
+        }
+    }
+    return near;
+}
+
+
+void Foam::sphSetupChecks::checkNotEmpty
+(
+    const dictionary& setDict,
+    const latticeSettings& settings,
+    const filledSites& filled
+)
+{
+    if (filled.x.empty())
+    {
+        FatalIOErrorInFunction(setDict)
+            << "The regions hold no lattice site of spacing " << settings.dx()
+            << nl << exit(FatalIOError);
+    }
+}
+
+
+Foam::labelList Foam::sphSetupChecks::cellsInMesh
+(
+    const fvMesh& mesh,
+    const sphCloud& cloud,
+    const filledSites& filled,
+    const PtrList<sphRegion>& regions,
+    const dictionary& regionsDict
+)
+{
+    labelList cells(sphCellLocator(mesh).findCells(cloud.position));
+    forAll(cells, i)
+    {
+        if (cells[i] < 0)
+        {
+            const word& name = regions[filled.owner[cloud.id[i]]].name();
+            FatalIOErrorInFunction(regionsDict.subDict(name))
+                << "Region " << name << " of " << regionsDict.name()
+                << " puts particle " << i << " at " << cloud.position[i]
+                << ", outside the background mesh (bounds " << mesh.bounds()
+                << "): make the region smaller or the mesh (blockMeshDict)"
+                << " larger" << nl << exit(FatalIOError);
+        }
+    }
+    return cells;
+}
+
+
+// ************************************************************************* //
