@@ -4,6 +4,7 @@
 #
 #     tests/scripts/setupIdentity.sh record STORE     before the change (built)
 #     tests/scripts/setupIdentity.sh compare STORE    after it (built): STORE.after
+#     tests/scripts/setupIdentity.sh check STORE      STORE against STORE.after again
 #
 # Runs blockMesh + sphSetParticles on every tutorial case (copies under
 # STORE/runs, prepared as their Allrun does: beds, lakeAtRest's lattice
@@ -20,7 +21,9 @@
 set -u
 mode="$1"; store="$(mkdir -p "$(dirname "$2")" && cd "$(dirname "$2")" && pwd)/$(basename "$2")"
 top="$(cd "$(dirname "$0")/../.." && pwd)"
-[ "$mode" = compare ] && out="$store.after" || out="$store"
+[ "$mode" = record ] && out="$store" || out="$store.after"
+if [ "$mode" != check ]
+then
 rm -rf "$out"; mkdir -p "$out/calls" "$out/runs" "$out/shim"
 export OMP_NUM_THREADS=1
 cd "$top" && . etc/bashrc || exit 1
@@ -86,7 +89,8 @@ do
 done
 
 echo "calls: $(ls "$out/calls" | wc -l), files under 0/: $(cat "$out"/calls/*/md5 | wc -l)"
-[ "$mode" = compare ] || exit 0
+fi
+[ "$mode" = record ] && exit 0
 
 # Where the code raised a message, apart from the rest
 where='^ *(From function |in file .* at line [0-9]+\.?$)'

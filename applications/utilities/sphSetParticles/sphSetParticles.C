@@ -191,8 +191,10 @@ int main(int argc, char *argv[])
         sphSetupChecks::cellsInMesh(mesh, cloud, filled, regions, regionsDict)
     );
 
+    // The log: the lattice, the masses and each region's particles
     masses.info(Info, filled, regions);
 
+    // The initial cloud, through the IO layer
     sphCloudIO io(mesh, input.cloudName());
     io.beginWrite(runTime.timeName(), IOstream::ASCII);
     io.writeCloud(cloud, cells, sphCloud::initial, rhoW);
