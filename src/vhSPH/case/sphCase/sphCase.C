@@ -29,6 +29,11 @@ Foam::sphCase::sphCase(Time& runTime, const fvMesh& mesh)
     input_(mesh),
     model_(input_.newModel()),
     registration_(mesh, input_.cloudName(), *model_),
+    openBoundaries_
+    (
+        input_.properties(), *model_, mesh.bounds(),
+        runTime.startTime().value(), runTime.endTime().value()
+    ),
     io_(mesh, input_.cloudName()),
     meshFields_(mesh, input_.properties(), model_->eos().isShallowWater()),
     writer_(runTime, io_, meshFields_),
@@ -67,6 +72,7 @@ Foam::sphCase::sphCase(Time& runTime, const fvMesh& mesh)
         << "    dissipation         " << model.dissipation().description().c_str() << nl
         << "    bed                 " << model.bed().description().c_str() << nl
         << "    walls               " << model.walls().size() << nl;
+    openBoundaries_.writeDescription(Info);
     if (model.periodic().any())
     {
         Info<< "    periodic lengths    " << model.periodic().length
@@ -153,6 +159,7 @@ void Foam::sphCase::start()
         timeControls_.restart(state.deltaT, state.referenceDeltaT);
         checks_.setWallCrossings(state.wallCrossings);
         runTime_.setTime(state.time, state.timeIndex);
+        openBoundaries_.restart(model, state.time, stateDict);
         model.restart();
         model.setLastDeltaT(state.deltaT);
         model.setStepIndex(state.timeIndex);
@@ -172,6 +179,7 @@ void Foam::sphCase::start()
     else
     {
         model.distribute(true);
+        openBoundaries_.begin(model, runTime_.value());
 
         Info<< "Initial density solution" << endl;
         model.initialise();
@@ -231,6 +239,7 @@ Foam::sphRunState Foam::sphCase::runState() const
     state.initialEnergy = initialEnergy_;
     state.wallCrossings = checks_.wallCrossings();
     state.nParticles = returnReduce(model_->cloud().nLocal(), sumOp<label>());
+    state.openBoundaries = openBoundaries_.state();
     if (Pstream::parRun())
     {
         state.cutDirections = model_->partition().cutDirections();
@@ -394,6 +403,7 @@ void Foam::sphCase::printTotals() const
 {
     Info<< "Totals at time " << runTime_.timeName() << nl;
     sphModel::writeTotals(Info, model_->computeTotals(), initialEnergy_);
+    openBoundaries_.writeTotals(Info, *model_);
     Info<< "    wall crossings      " << checks_.wallCrossings() << nl << endl;
 }
 
@@ -442,6 +452,13 @@ void Foam::sphCase::evolve()
     // A parallel run: every rank about as many particles, each on the rank
     // that computes it (nothing in serial)
     model_->distribute(false);
+
+    // Inflow and outflow: particles made, joined to the fluid, removed
+    openBoundaries_.apply
+    (
+        *model_, runTime_.value() - runTime_.deltaTValue(),
+        runTime_.deltaTValue()
+    );
 
     if (checks_.needsLastGoodState())
     {

@@ -15,6 +15,7 @@ Description
       - sphRunChecks     the checks after each step and what they do
       - sphCaseWriter    whole time directories, atomically
       - sphCellLocator   the cell of each particle
+      - sphOpenBoundaries  inflow and outflow, at the start of each step
     and the log: the model's line each step, the totals at each write.
     A run restarts exactly from any written time.
 
@@ -38,6 +39,7 @@ SourceFiles
 #include "sphTimeControls.H"
 #include "sphRunChecks.H"
 #include "sphModelObject.H"
+#include "sphOpenBoundaries.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -61,6 +63,9 @@ class sphCase
 
         //- Its entry in the registry (for function objects)
         sphModelObject registration_;
+
+        //- Inflow and outflow (openBoundaries of sphProperties)
+        sphOpenBoundaries openBoundaries_;
 
         //- Reading and writing
         sphCloudIO io_;

@@ -57,7 +57,8 @@ public:
         geometry = 32,
         haloSearch = 64,
         haloForces = 128,
-        shallowWater = 256
+        shallowWater = 256,
+        openBoundary = 512
     };
 
     //- A field's name (its file) and flags, as forAllFields gives them

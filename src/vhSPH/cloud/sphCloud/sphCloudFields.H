@@ -27,6 +27,7 @@ Description
                 the density solve (the search and the density sums)
       haloForces  sent to them after it (the forces; p and c follow from rho)
       shallowWater  written only for the shallow-water equations
+      openBoundary  written only when the case has open boundaries
 
     Per particle I (equation numbers of the paper):
       - position x, velocity v (at the step, v^n), acceleration a^n, and
@@ -39,6 +40,8 @@ Description
       - the bed elevation b(x_I) and the free surface eta = b + depth
         (shallow water; sphBed)
       - nNeighbours (within 2h), densityIterations, origId, origProcId
+      - bufferOf: the open boundary whose buffer holds the particle (its
+        depth and velocity prescribed), -1 for the fluid (sphOpenBoundaries)
 
 \*---------------------------------------------------------------------------*/
 
@@ -67,7 +70,8 @@ FIELD(scalar, freeSurface,       "eta",              written|shallowWater,      
 FIELD(label,  nNeighbours,       "nNeighbours",      written,                               Zero)  \
 FIELD(label,  densityIterations, "densityIterations", written,                              Zero)  \
 FIELD(label,  id,                "origId",           written|initial|carried|haloSearch,    -1)    \
-FIELD(label,  origProcId,        "origProcId",       written|initial|carried,                 Zero)
+FIELD(label,  origProcId,        "origProcId",       written|initial|carried,                 Zero)  \
+FIELD(label,  bufferOf,          "bufferOf",         written|initial|carried|openBoundary,  -1)
 
 #endif
 

@@ -52,7 +52,8 @@ void Foam::sphCaseWriter::write
     io_.writeCloud
     (
         cloud, cells, sphCloud::written,
-        model.eos().isShallowWater() ? model.eos().referenceDensity() : 0
+        model.eos().isShallowWater() ? model.eos().referenceDensity() : 0,
+        model.hasOpenBoundaries()
     );
 
     // What Time::writeTimeDict writes

@@ -574,7 +574,8 @@ void Foam::sphCloudIO::writeCloud
     const sphCloud& cloud,
     const labelUList& cells,
     const unsigned which,
-    const scalar rhoW
+    const scalar rhoW,
+    const bool openBoundaries
 )
 {
     cloud.forAllFields
@@ -586,6 +587,7 @@ void Foam::sphCloudIO::writeCloud
             (
                 !info.has(which)
              || (info.has(sphCloud::shallowWater) && !(rhoW > 0))
+             || (info.has(sphCloud::openBoundary) && !openBoundaries)
             )
             {
                 return;

@@ -156,15 +156,17 @@ public:
 
             //- The cloud: the fields of the registry that have the flag
             //- which (sphCloud::written, or initial for an initial cloud;
-            //- those flagged shallowWater only when rhoW > 0), the
-            //- positions with the cell of each particle, the depth rho/rhoW
-            //- of shallow water (rhoW > 0), and cloudProperties for readers
+            //- those flagged shallowWater only when rhoW > 0, those flagged
+            //- openBoundary only when openBoundaries), the positions with
+            //- the cell of each particle, the depth rho/rhoW of shallow
+            //- water (rhoW > 0), and cloudProperties for readers
             void writeCloud
             (
                 const sphCloud& cloud,
                 const labelUList& cells,
                 const unsigned which,
-                const scalar rhoW
+                const scalar rhoW,
+                const bool openBoundaries = false
             );
 
             //- A dictionary file below the time directory (e.g. "uniform")

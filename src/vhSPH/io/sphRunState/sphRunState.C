@@ -25,6 +25,10 @@ Foam::dictionary Foam::sphRunState::dict() const
         d.add("cutDirections", cutDirections);
         d.add("cutValues", cutValues);
     }
+    if (openBoundaries.size())
+    {
+        d.add("openBoundaries", openBoundaries);
+    }
     return d;
 }
 
@@ -43,6 +47,7 @@ Foam::sphRunState Foam::sphRunState::read(const dictionary& d)
     s.nParticles = d.getOrDefault<label>("nParticles", -1);
     d.readIfPresent("cutDirections", s.cutDirections);
     d.readIfPresent("cutValues", s.cutValues);
+    s.openBoundaries = d.subOrEmptyDict("openBoundaries");
     return s;
 }
 

@@ -11,7 +11,8 @@ Description
     <time>/uniform/vhSPHState: the exact time and step index, the last step
     and the reference step, the energy dissipated and its last rate, the
     initial energy (for the energy budget), the wall crossings so far and,
-    in parallel, the cuts of the ranks' regions.
+    in parallel, the cuts of the ranks' regions; with open boundaries,
+    their account of the mass and their buffers' state.
 
 SourceFiles
     sphRunState.C
@@ -50,6 +51,10 @@ struct sphRunState
     //- that a restart on as many ranks computes as the run did
     labelList cutDirections;
     scalarList cutValues;
+
+    //- Open boundaries: the account of the mass and each boundary's state
+    //- (sphOpenBoundaries; empty without them)
+    dictionary openBoundaries;
 
     //- As a dictionary (the file's contents)
     dictionary dict() const;

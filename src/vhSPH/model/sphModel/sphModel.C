@@ -115,6 +115,8 @@ Foam::sphModel::sphModel
     ),
     reflectCrossings_(false),
     domain_(),
+    bufferDensity_(),
+    bufferBeta_(),
     stats_()
 {
     sphDict::checkKeywords
@@ -124,7 +126,8 @@ Foam::sphModel::sphModel
             "cloudName", "nDimensions", "kernel", "wallCorrection",
             "smoothingLength", "hRatio", "density", "neighbourMargin",
             "equationOfState", "dissipation", "periodic", "checks",
-            "wallBarrier", "reorderInterval", "meshFields", "bed"
+            "wallBarrier", "reorderInterval", "meshFields", "bed",
+            "openBoundaries"
         }
     );
 

@@ -241,6 +241,11 @@ private:
         //- particle leaves it (or a position is not finite)
         boundBox domain_;
 
+        //- Open boundaries (sphOpenBoundaries): the density rho_w d_b of
+        //- the buffer particles of each (bufferOf); empty without them
+        scalarList bufferDensity_;
+        scalarList bufferBeta_;
+
         //- Statistics of the last step
         stepStatistics stats_;
 
@@ -286,6 +291,15 @@ private:
             //- Solve the density (rebuilding lists while h outgrows them),
             //- then the equation of state
             void solveDensity();
+
+            //- The buffer particles of open boundaries: the prescribed
+            //- density (depth), h from it (8) and beta of their lattice, in place of the
+            //- solved ones (their support is cut off upstream)
+            void prescribeBufferDensities();
+
+            //- The buffer particles move as prescribed: no acceleration, no
+            //- density rate
+            void holdBuffers();
 
             //- The bed at the particles, b(x_I) and grad b, and the free
             //- surface eta_I = b_I + depth_I (shallow water)
@@ -356,6 +370,14 @@ public:
             void setLastDeltaT(const scalar dt) { lastDeltaT_ = dt; }
             void setStepIndex(const label i) { stepIndex_ = i; }
             void setReflectCrossings(const bool b) { reflectCrossings_ = b; }
+            //- Open boundaries: the buffer density and beta of each (by
+            //- bufferOf)
+            void setBufferStates(const scalarList& rho, const scalarList& beta)
+            {
+                bufferDensity_ = rho;
+                bufferBeta_ = beta;
+            }
+            bool hasOpenBoundaries() const { return bufferDensity_.size() > 0; }
             //- The domain: a particle outside it stops the step; the box
             //- of the search's Morton keys
             void setDomain(const boundBox& bb);

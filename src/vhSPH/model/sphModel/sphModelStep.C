@@ -434,6 +434,8 @@ void Foam::sphModel::solveDensity()
         ++stats_.nRebuilds;
     }
 
+    prescribeBufferDensities();
+
     // What the forces need of the halo: its density, h and beta
     if (parallel_)
     {
@@ -445,6 +447,48 @@ void Foam::sphModel::solveDensity()
         cloud_.density, cloud_.pressure, cloud_.soundSpeed,
         cloud_.internalEnergy
     );
+}
+
+
+void Foam::sphModel::prescribeBufferDensities()
+{
+    if (bufferDensity_.empty())
+    {
+        return;
+    }
+    const label n = cloud_.nLocal();
+    const label nb = bufferDensity_.size();
+    for (label i = 0; i < n; ++i)
+    {
+        const label b = cloud_.bufferOf[i];
+        if (b >= 0 && b < nb && bufferDensity_[b] > 0)
+        {
+            cloud_.density[i] = bufferDensity_[b];
+            cloud_.smoothingLength[i] = particleRelations::hFromDensity
+            (
+                cloud_.hConstant[i], cloud_.density[i], dim_
+            );
+            cloud_.beta[i] = bufferBeta_[b];
+        }
+    }
+}
+
+
+void Foam::sphModel::holdBuffers()
+{
+    if (bufferDensity_.empty())
+    {
+        return;
+    }
+    const label n = cloud_.nLocal();
+    for (label i = 0; i < n; ++i)
+    {
+        if (cloud_.bufferOf[i] >= 0)
+        {
+            cloud_.acceleration[i] = Zero;
+            cloud_.densityRate[i] = 0;
+        }
+    }
 }
 
 
@@ -514,6 +558,8 @@ void Foam::sphModel::computeAccelerations(const vectorField& U)
             a[i] -= gBed_*inPlane(bedGradient_[i]);
         }
     }
+
+    holdBuffers();
 }
 
 

@@ -1,0 +1,124 @@
+#!/bin/bash
+# Open boundaries (constant/sphProperties openBoundaries): the 1-D channel
+# of tutorials/shallowWater/channelFlow, still water 0.1 m deep in 0 < x <
+# 10 m, an inflow at x = 0 (depth 0.1 m, 2 m/s: Froude number 2) and a free
+# outflow at x = 10 m, at dx 0.04 (the tutorial's 0.02 halved) for 10 s:
+#   1. the steady state: in 1 < x < 9, depth and velocity within 0.1% of
+#      the inflow's, and the mass fluxes in and out over t = 5-10 s (what
+#      the boundaries counted) within 0.5% of rho_w d u and 0.2% of each
+#      other (the mass per length of a lattice, m/dx, is rho/S with S the
+#      kernel sum of the lattice, 1.0034 here: the fluxes are 1/S)
+#   2. the account of the mass: at every write, the fluid mass summed from
+#      the particles (mass, bufferOf) is the start's + in - out to 1e-13
+#   3. a restart at t = 5 s (particles made and removed on either side of
+#      it) ends bit for bit as the uninterrupted run (binary and ASCII 17)
+#   4. 2 ranks against serial: the same particles (by origId), positions to
+#      1e-9 of the channel's length, the same masses
+. "$(dirname "$0")/lib.sh" "$1"
+
+figures="$VHSPH_TOP/tests/scripts/openChannel.py"
+compare="$VHSPH_TOP/tests/scripts/compareClouds.py"
+
+# prepare DIR FORMAT END: the channel at dx 0.04 to END
+prepare()
+{
+    newCase shallowWater/channelFlow "$1"
+    setEntry "$1/system/sphSetParticlesDict" dx 0.04
+    setEntry "$1/system/controlDict" endTime "$3"
+    setEntry "$1/system/controlDict" writeInterval 1
+    setEntry "$1/system/controlDict" writeFormat "$2"
+    setEntry "$1/system/controlDict" writePrecision 17
+    setEntry "$1/system/controlDict" functions "{}"
+    (cd "$1" && runApplication blockMesh && runApplication sphSetParticles) \
+        || { fail "set-up of $1"; return 1; }
+}
+
+# 1, 2. The steady state and the account -----------------------------------
+
+s="$runDir/serial"
+prepare "$s" binary 10 || exit 1
+cp -r "$s" "$runDir/restarted"
+cp -r "$s" "$runDir/np2"
+(cd "$s" && runApplication vhSPHFoam) || { fail "serial run"; exit 1; }
+
+read -r tl nf ni derr uerr acc fin fout <<< "$(/usr/bin/python3 "$figures" "$s" 0.1 2 1 9 5)"
+if /usr/bin/python3 -c "import sys; sys.exit(not ($derr < 1e-3 and $uerr < 1e-3))"
+then
+    pass "steady state at t = $tl: $ni fluid particles in 1 < x < 9 (of $nf), max |d - d_b|/d_b $derr, max |u - u_b|/u_b $uerr"
+else
+    fail "steady state at t = $tl: max |d - d_b|/d_b $derr, max |u - u_b|/u_b $uerr (bar 1e-3)"
+fi
+if /usr/bin/python3 -c "import sys; sys.exit(not (abs($fin - 1) < 0.005 and abs($fout - 1) < 0.005 and abs($fout - $fin) < 0.002))"
+then
+    pass "mass fluxes over t = 5-$tl: in $fin, out $fout of rho_w d u"
+else
+    fail "mass fluxes over t = 5-$tl: in $fin, out $fout of rho_w d u (bars 0.5%, in - out 0.2%)"
+fi
+created=$(sed -n 's/^ *created *\([0-9]*\);/\1/p' "$s/$tl/uniform/vhSPHState")
+removed=$(sed -n 's/^ *removed *\([0-9]*\);/\1/p' "$s/$tl/uniform/vhSPHState")
+if /usr/bin/python3 -c "import sys; sys.exit(not ($acc < 1e-13 and ${created:-0} > 0 and ${removed:-0} > 0))" \
+    && ! grep -q "is not the start's plus" "$s/log.vhSPHFoam"
+then
+    pass "mass account: fluid = start + in - out to $acc (relative, every write; $created particles made, $removed removed)"
+else
+    fail "mass account: fluid - (start + in - out) $acc relative, $created made, $removed removed"
+fi
+
+# 3. Restart --------------------------------------------------------------
+
+fields="positions U acceleration rho densityRate smoothingLength mass origId bufferOf"
+restartPair()
+{
+    local label="$1" a="$2" b="$3" differ=""
+    setEntry "$b/system/controlDict" endTime 5
+    (cd "$b" && runApplication -s first vhSPHFoam) || { fail "$label first part"; return; }
+    setEntry "$b/system/controlDict" endTime 10
+    (cd "$b" && runApplication -s second vhSPHFoam) || { fail "$label second part"; return; }
+    grep -q "Restart from the written state at time 5" "$b/log.vhSPHFoam.second" \
+        || { fail "$label: the second part did not restart from t = 5"; return; }
+    for f in $fields
+    do
+        cmp -s "$a/10/lagrangian/water/$f" "$b/10/lagrangian/water/$f" || differ="$differ $f"
+    done
+    cmp -s <(grep -v '^ *\(name\|index\)' "$a/10/uniform/vhSPHState") \
+           <(grep -v '^ *\(name\|index\)' "$b/10/uniform/vhSPHState") || differ="$differ vhSPHState"
+    local madeMid madeEnd
+    madeMid=$(sed -n 's/^ *created *\([0-9]*\);/\1/p' "$b/5/uniform/vhSPHState")
+    madeEnd=$(sed -n 's/^ *created *\([0-9]*\);/\1/p' "$b/10/uniform/vhSPHState")
+    if [ -z "$differ" ] && [ "${madeEnd:-0}" -gt "${madeMid:-0}" ]
+    then
+        pass "$label: restarted at t = 5 (particles made by then $madeMid, by t = 10 $madeEnd), identical at t = 10 ($fields, vhSPHState)"
+    else
+        fail "$label: restarted run differs at t = 10 in:$differ (made $madeMid, $madeEnd)"
+    fi
+}
+restartPair "restart, binary" "$s" "$runDir/restarted"
+
+a="$runDir/ascii/full"
+prepare "$a" ascii 10 || exit 1
+cp -r "$a" "$runDir/ascii/restarted"
+(cd "$a" && runApplication vhSPHFoam) || fail "ASCII run"
+restartPair "restart, ASCII 17 digits" "$a" "$runDir/ascii/restarted"
+
+# 4. Two ranks ------------------------------------------------------------
+
+p="$runDir/np2"
+cat > "$p/system/decomposeParDict" <<DICT
+FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
+numberOfSubdomains 2;
+method simple;
+coeffs { n (2 1 1); order xyz; }
+DICT
+(cd "$p" && runApplication decomposePar \
+    && timeout 300 mpirun -np 2 --oversubscribe vhSPHFoam -parallel > log.vhSPHFoam 2>&1) \
+    || fail "2-rank run (see $p/log.*)"
+read -r ns np dup miss dx du drho dmass <<< "$(/usr/bin/python3 "$compare" "$s" "$p" 10)"
+pc=$(sed -n 's/^ *created *\([0-9]*\);/\1/p' "$p/processor0/10/uniform/vhSPHState")
+pr=$(sed -n 's/^ *removed *\([0-9]*\);/\1/p' "$p/processor0/10/uniform/vhSPHState")
+if [ "$ns" = "$np" ] && [ "$dup" = 0 ] && [ "$miss" = 0 ] && [ "$pc" = "$created" ] && [ "$pr" = "$removed" ] \
+    && /usr/bin/python3 -c "import sys; sys.exit(not ($dx < 1e-9 and $dmass < 1e-14))"
+then
+    pass "2 ranks vs serial at t = 10: $np particles, the same ids ($pc made, $pr removed on both), max |dx|/L $dx, max |dU|/Umax $du, max |drho|/rho $drho, mass $dmass"
+else
+    fail "2 ranks vs serial at t = 10: particles $ns/$np, twice $dup, missing $miss, made $created/$pc, removed $removed/$pr, |dx|/L $dx, mass $dmass"
+fi
