@@ -115,10 +115,17 @@ DICT
 read -r ns np dup miss dx du drho dmass <<< "$(/usr/bin/python3 "$compare" "$s" "$p" 10)"
 pc=$(sed -n 's/^ *created *\([0-9]*\);/\1/p' "$p/processor0/10/uniform/vhSPHState")
 pr=$(sed -n 's/^ *removed *\([0-9]*\);/\1/p' "$p/processor0/10/uniform/vhSPHState")
+# every rank keeps the same account and next id (the serial run's)
+accounts=$(for f in "$s/10/uniform/vhSPHState" "$p"/processor*/10/uniform/vhSPHState
+do
+    sed -n '/openBoundaries/,$p' "$f" | grep -E '^ *(created|removed|nextId) ' | tr -s ' ' | tr '\n' ' '
+    echo
+done | sort -u | wc -l)
 if [ "$ns" = "$np" ] && [ "$dup" = 0 ] && [ "$miss" = 0 ] && [ "$pc" = "$created" ] && [ "$pr" = "$removed" ] \
+    && [ "$accounts" = 1 ] \
     && /usr/bin/python3 -c "import sys; sys.exit(not ($dx < 1e-9 and $dmass < 1e-14))"
 then
-    pass "2 ranks vs serial at t = 10: $np particles, the same ids ($pc made, $pr removed on both), max |dx|/L $dx, max |dU|/Umax $du, max |drho|/rho $drho, mass $dmass"
+    pass "2 ranks vs serial at t = 10: $np particles, the same ids ($pc made, $pr removed on both; the counters and next id of each rank the serial run's), max |dx|/L $dx, max |dU|/Umax $du, max |drho|/rho $drho, mass $dmass"
 else
-    fail "2 ranks vs serial at t = 10: particles $ns/$np, twice $dup, missing $miss, made $created/$pc, removed $removed/$pr, |dx|/L $dx, mass $dmass"
+    fail "2 ranks vs serial at t = 10: $accounts different accounts (serial, ranks), particles $ns/$np, twice $dup, missing $miss, made $created/$pc, removed $removed/$pr, |dx|/L $dx, mass $dmass"
 fi

@@ -761,6 +761,54 @@ badRun "sphSetParticlesDict: dx 1e-9 (more sites than the memory)" sphSetParticl
 newMistake "$b1"; cp -r "$runDir/good1D/0.005" "$runDir/good1D/0.01" "$c/"
 badRun "sphSetParticles over the results of an earlier run" sphSetParticles controlDict "time director"
 
+#------------------------------------------------------------------------------
+# Open boundaries (openBoundaries of constant/sphProperties)
+
+inflow1D='type inflow; point (0.5 0 0); flowDirection (1 0 0); depth constant 1; velocity constant 1;'
+newMistake "$b1"; setEntry "$props" openBoundaries "{ in { type inflow; point (0.5 0 0); flowDirection (1 0 0); depth table ((0 1) (0.005 1)); velocity constant 1; } }"
+badRun "openBoundaries: an inflow's depth table ends before endTime" vhSPHFoam sphProperties "depth"
+newMistake "$b1"; setEntry "$props" openBoundaries "{ in { type inflow; point (0.5 0 0); flowDirection (1 0 0); depth constant 1; velocity table ((0.001 1) (1 1)); } }"
+badRun "openBoundaries: an inflow's velocity table starts after the start time" vhSPHFoam sphProperties "velocity"
+newMistake "$b1"; setEntry "$props" openBoundaries "{ in { type inflow; point (20 0 0); flowDirection (1 0 0); depth constant 1; velocity constant 1; } }"
+badRun "openBoundaries: an inflow's point outside the mesh" vhSPHFoam sphProperties "point"
+newMistake "$b1"; setEntry "$props" openBoundaries "{ out { type outflow; point (-3 0 0); flowDirection (1 0 0); } }"
+badRun "openBoundaries: an outflow's point outside the mesh" vhSPHFoam sphProperties "point"
+newMistake "$b1"; setEntry "$props" openBoundaries "{ in { type inlet; point (0.5 0 0); flowDirection (1 0 0); } }"
+badRun "openBoundaries: unknown type" vhSPHFoam sphProperties "inlet"
+newMistake "$b1"; setEntry "$props" openBoundaries "{ in { $inflow1D velocty 1; } }"
+badRun "openBoundaries: a misspelt entry" vhSPHFoam sphProperties "velocty"
+newMistake "$b1"; setEntry "$props" openBoundaries "{ in { type inflow; point (0.5 0 0); flowDirection (1 0 0); depth constant 1; } }"
+badRun "openBoundaries: an inflow without velocity" vhSPHFoam sphProperties "velocity"
+newMistake "$b1"; setEntry "$props" openBoundaries "{ in { $inflow1D layers 2; } }"
+badRun "openBoundaries: too few buffer layers for the kernel" vhSPHFoam sphProperties "layers"
+newMistake "$b1"; setEntry "$props" openBoundaries "{ in { type inflow; point (0.5 0 0); flowDirection (0 1 0); depth constant 1; velocity constant 1; } }"
+badRun "openBoundaries: a 1-D flowDirection without an x component" vhSPHFoam sphProperties "flowDirection"
+newMistake "$b1"; setEntry "$props" openBoundaries "{ in { type inflow; point (0.5 0 0); flowDirection (1 0 0); depth constant -1; velocity constant 1; } }"
+badRun "openBoundaries: a negative inflow depth" vhSPHFoam sphProperties "depth"
+newMistake "$b1"; setEntry "$props" openBoundaries "{ in 1; }"
+badRun "openBoundaries: an entry that is not a dictionary" vhSPHFoam sphProperties "openBoundaries"
+newMistake "$b2"; setEntry "$props" openBoundaries "{ in { type inflow; start (0 -1 0); end (0 -1 0); flowDirection (1 0 0); depth constant 0.5; velocity constant 1; } }"
+badRun "openBoundaries: a zero-length segment" vhSPHFoam sphProperties "start"
+newMistake "$b2"; setEntry "$props" openBoundaries "{ out { type outflow; start (6 -1 0); end (6 1 0); flowDirection (1 0 0); } }"
+badRun "openBoundaries: a segment outside the mesh" vhSPHFoam sphProperties "start"
+newMistake "$b2"; setEntry "$props" openBoundaries "{ out { type outflow; start (4 -1 0); end (4 1 0); flowDirection (0 1 0); } }"
+badRun "openBoundaries: flowDirection along the segment" vhSPHFoam sphProperties "flowDirection"
+
+# A free outflow through the 1-D dam: particles removed, the account closed
+good="$runDir/goodOutflow"
+rm -rf "$good"; cp -r "$b1" "$good"
+setEntry "$good/constant/sphProperties" openBoundaries "{ out { type outflow; point (1.999 0 0); flowDirection (1 0 0); } }"
+if goodRun "a free outflow" vhSPHFoam "$good" 0.005 0.01
+then
+    removed=$(sed -n 's/^ *removed *\([0-9]*\);/\1/p' "$good/0.01/uniform/vhSPHState")
+    if [ "${removed:-0}" -gt 0 ] && ! grep -q "is not the start's plus" "$good/log.vhSPHFoam"
+    then
+        pass "a free outflow: $removed particles removed, the account closed"
+    else
+        fail "a free outflow: ${removed:-no} particles removed, or the account open"
+    fi
+fi
+
 # A polygon wall with boundary gamma (the default, written out) is accepted
 good="$runDir/goodGammaPolygon"
 rm -rf "$good"; cp -r "$b2" "$good"
