@@ -13,7 +13,11 @@
 #   3. a restart at t = 5 s (particles made and removed on either side of
 #      it) ends bit for bit as the uninterrupted run (binary and ASCII 17)
 #   4. 2 ranks against serial: the same particles (by origId), positions to
-#      1e-9 of the channel's length, the same masses
+#      1e-9 of the channel's length, the same masses, the same counters and
+#      next id on every rank
+#   5. the 2-D channel (channelFlow/channel2D: 0.4 m wide, periodic across,
+#      the boundaries segments) for 5 s: depth and velocity within 0.1% in
+#      1 < x < 9, the account to 1e-13
 . "$(dirname "$0")/lib.sh" "$1"
 
 figures="$VHSPH_TOP/tests/scripts/openChannel.py"
@@ -128,4 +132,23 @@ then
     pass "2 ranks vs serial at t = 10: $np particles, the same ids ($pc made, $pr removed on both; the counters and next id of each rank the serial run's), max |dx|/L $dx, max |dU|/Umax $du, max |drho|/rho $drho, mass $dmass"
 else
     fail "2 ranks vs serial at t = 10: $accounts different accounts (serial, ranks), particles $ns/$np, twice $dup, missing $miss, made $created/$pc, removed $removed/$pr, |dx|/L $dx, mass $dmass"
+fi
+
+# 5. The 2-D channel ---------------------------------------------------------
+
+c="$runDir/channel2D"
+rm -rf "$c"; mkdir -p "$c/0"
+cp -r "$VHSPH_TOP/tutorials/shallowWater/channelFlow/channel2D/system" \
+      "$VHSPH_TOP/tutorials/shallowWater/channelFlow/channel2D/constant" "$c/"
+setEntry "$c/system/controlDict" endTime 5
+setEntry "$c/system/controlDict" functions "{}"
+if solve "$c"
+then
+    read -r tl nf ni derr uerr acc fin fout <<< "$(/usr/bin/python3 "$figures" "$c" 0.1 2 1 9 4)"
+    if /usr/bin/python3 -c "import sys; sys.exit(not ($derr < 1e-3 and $uerr < 1e-3 and $acc < 1e-13))"
+    then
+        pass "2-D channel at t = $tl: $ni fluid particles in 1 < x < 9 (of $nf), max |d - d_b|/d_b $derr, max |u - u_b|/u_b $uerr, account $acc"
+    else
+        fail "2-D channel at t = $tl: max |d - d_b|/d_b $derr, max |u - u_b|/u_b $uerr (bars 1e-3), account $acc (1e-13)"
+    fi
 fi
