@@ -771,6 +771,8 @@ newMistake "$b1"; setEntry "$props" openBoundaries "{ in { type inflow; point (0
 badRun "openBoundaries: an inflow's velocity table starts after the start time" vhSPHFoam sphProperties "velocity"
 newMistake "$b1"; setEntry "$props" openBoundaries "{ in { type inflow; point (20 0 0); flowDirection (1 0 0); depth constant 1; velocity constant 1; } }"
 badRun "openBoundaries: an inflow's point outside the mesh" vhSPHFoam sphProperties "point"
+newMistake "$b1"; setEntry "$props" openBoundaries "{ in { type inflow; point (-0.09 0 0); flowDirection (1 0 0); depth constant 1; velocity constant 1; } }"
+badRun "openBoundaries: an inflow whose buffer is not in the mesh" vhSPHFoam sphProperties "point"
 newMistake "$b1"; setEntry "$props" openBoundaries "{ out { type outflow; point (-3 0 0); flowDirection (1 0 0); } }"
 badRun "openBoundaries: an outflow's point outside the mesh" vhSPHFoam sphProperties "point"
 newMistake "$b1"; setEntry "$props" openBoundaries "{ in { type inlet; point (0.5 0 0); flowDirection (1 0 0); } }"

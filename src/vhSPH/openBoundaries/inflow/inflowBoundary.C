@@ -131,6 +131,18 @@ Foam::scalar Foam::openBoundaries::inflow::makeLayer
     {
         const point x =
             start_ + (dim_ == 1 ? 0 : (j + 0.5)*ds)*tangent_ + xi*normal_;
+        const boundBox& domain = model.domain();
+        if (domain.valid() && !domain.contains(x))
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Entry '" << word(dim_ == 1 ? "point" : "start")
+                << "' of open boundary '" << name_ << "' in " << dict_.name()
+                << ": the buffer upstream of the " << (dim_ == 1 ? "point" : "segment")
+                << " reaches " << x << " at t = " << t << ", outside the mesh"
+                << " (bounds " << domain << "); the mesh must hold the buffer,"
+                << " " << layers_ << " layers of " << dn << " upstream"
+                << nl << exit(FatalIOError);
+        }
         const label id = nextId++;
         if (Pstream::parRun() && model.partition().owner(x) != me)
         {

@@ -48,10 +48,9 @@ Foam::sphOpenBoundary::sphOpenBoundary
     if (dim_ == 1)
     {
         start_ = dict_.get<point>("point");
-        end_ = start_;
-        direction = dict_.get<vector>("flowDirection");
         start_.y() = start_.z() = 0;
         end_ = start_;
+        direction = dict_.get<vector>("flowDirection");
         const scalar dx = direction.x();
         if (dx == 0)
         {
