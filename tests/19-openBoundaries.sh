@@ -15,6 +15,7 @@
 #   4. 2 ranks against serial: the same particles (by origId), positions to
 #      1e-9 of the channel's length, the same masses, the same counters and
 #      next id on every rank
+#      and a restart of the 2-rank run at t = 5 bit-exact on each rank
 #   5. the 2-D channel (channelFlow/channel2D: 0.4 m wide, periodic across,
 #      the boundaries segments) for 5 s: depth and velocity within 0.1% in
 #      1 < x < 9, the account to 1e-13
@@ -43,6 +44,7 @@ s="$runDir/serial"
 prepare "$s" binary 10 || exit 1
 cp -r "$s" "$runDir/restarted"
 cp -r "$s" "$runDir/np2"
+cp -r "$s" "$runDir/np2restarted"
 (cd "$s" && runApplication vhSPHFoam) || { fail "serial run"; exit 1; }
 
 read -r tl nf ni derr uerr acc fin fout <<< "$(/usr/bin/python3 "$figures" "$s" 0.1 2 1 9 5)"
@@ -113,6 +115,7 @@ numberOfSubdomains 2;
 method simple;
 coeffs { n (2 1 1); order xyz; }
 DICT
+cp "$p/system/decomposeParDict" "$runDir/np2restarted/system/"
 (cd "$p" && runApplication decomposePar \
     && timeout 300 mpirun -np 2 --oversubscribe vhSPHFoam -parallel > log.vhSPHFoam 2>&1) \
     || fail "2-rank run (see $p/log.*)"
@@ -132,6 +135,33 @@ then
     pass "2 ranks vs serial at t = 10: $np particles, the same ids ($pc made, $pr removed on both; the counters and next id of each rank the serial run's), max |dx|/L $dx, max |dU|/Umax $du, max |drho|/rho $drho, mass $dmass"
 else
     fail "2 ranks vs serial at t = 10: $accounts different accounts (serial, ranks), particles $ns/$np, twice $dup, missing $miss, made $created/$pc, removed $removed/$pr, |dx|/L $dx, mass $dmass"
+fi
+
+# A 2-rank restart at t = 5: each rank's files at t = 10 as the
+# uninterrupted 2-rank run's
+r="$runDir/np2restarted"
+setEntry "$r/system/controlDict" endTime 5
+(cd "$r" && runApplication decomposePar \
+    && timeout 300 mpirun -np 2 --oversubscribe vhSPHFoam -parallel > log.vhSPHFoam.first 2>&1) \
+    || fail "2-rank first part (see $r/log.*)"
+setEntry "$r/system/controlDict" endTime 10
+(cd "$r" && timeout 300 mpirun -np 2 --oversubscribe vhSPHFoam -parallel > log.vhSPHFoam.second 2>&1) \
+    || fail "2-rank second part (see $r/log.*)"
+differ=""
+for proc in processor0 processor1
+do
+    for f in $fields
+    do
+        cmp -s "$p/$proc/10/lagrangian/water/$f" "$r/$proc/10/lagrangian/water/$f" || differ="$differ $proc/$f"
+    done
+    cmp -s <(grep -v '^ *\(name\|index\)' "$p/$proc/10/uniform/vhSPHState") \
+           <(grep -v '^ *\(name\|index\)' "$r/$proc/10/uniform/vhSPHState") || differ="$differ $proc/vhSPHState"
+done
+if grep -q "Restart from the written state at time 5" "$r/log.vhSPHFoam.second" && [ -z "$differ" ]
+then
+    pass "2-rank restart at t = 5: each rank's files at t = 10 identical to the uninterrupted 2-rank run's"
+else
+    fail "2-rank restart at t = 5: differs in:${differ:- (no restart)}"
 fi
 
 # 5. The 2-D channel ---------------------------------------------------------
