@@ -352,6 +352,43 @@ badRun "sphProperties: artificialViscosity without alpha" vhSPHFoam sphPropertie
 newMistake "$b1"; setEntry "$props" dissipation "{ type artificialViscosity; alpha -0.1; }"
 badRun "sphProperties: artificialViscosity alpha -0.1" vhSPHFoam sphProperties alpha
 
+# Bed friction (sphFriction)
+newMistake "$b1"; setEntry "$props" friction "{ type manninng; n 0.03; }"
+badRun "sphProperties: friction type manninng (unknown)" vhSPHFoam sphProperties "friction.*manninng|manninng.*friction"
+
+newMistake "$b1"; setEntry "$props" friction "{ type manning; n -0.03; }"
+badRun "sphProperties: manning n -0.03" vhSPHFoam "sphProperties.friction" "'n'.*-0.03"
+
+newMistake "$b1"; setEntry "$props" friction "{ type manning; }"
+badRun "sphProperties: manning without n" vhSPHFoam "sphProperties.friction" "'n'"
+
+newMistake "$b1"; setEntry "$props" friction "{ type manning; N 0.03; }"
+badRun "sphProperties: manning N 0.03 (misspelt)" vhSPHFoam "sphProperties.friction" "'N'"
+
+newMistake "$b1"; setEntry "$props" friction "{ type chezy; C -50; }"
+badRun "sphProperties: chezy C -50" vhSPHFoam "sphProperties.friction" "'C'.*-50"
+
+newMistake "$b1"; setEntry "$props" friction "{ type chezy; C 0; }"
+badRun "sphProperties: chezy C 0" vhSPHFoam "sphProperties.friction" "'C'.*positive"
+
+newMistake "$b1"; setEntry "$props" friction "{ type manning; n { type raster; file \"constant/n.asc\"; } }"
+printf 'ncols 3\nnrows 2\nxllcorner -1\nyllcorner -1\ncellsize 7\n0.03 0.03 0.03\n0.03 -0.01 0.03\n' > "$c/constant/n.asc"
+badRun "sphProperties: manning n raster with a node -0.01" vhSPHFoam "n\.asc" "'n'.*-0.01"
+
+newMistake "$b1"; setEntry "$props" friction "{ type manning; n { type raster; file \"constant/n.asc\"; } }"
+printf 'ncols 2\nnrows 2\nxllcorner -1\nyllcorner -1\ncellsize 2\n0.03 0.03\n0.03 0.03\n' > "$c/constant/n.asc"
+badRun "sphProperties: manning n raster that does not cover the domain" vhSPHFoam "n\.asc" "'n'.*cover"
+
+newMistake "$b1"; setEntry "$props" friction "{ type manning; n { type raster; file \"constant/nn.asc\"; } }"
+badRun "sphProperties: manning n raster file missing" vhSPHFoam "nn\.asc" "'file'"
+
+newMistake "$b1"; setEntry "$props" friction "{ type manning; n { type plane; gradient (0 0 0); } }"
+badRun "sphProperties: manning n { type plane; } (only raster)" vhSPHFoam "sphProperties.friction.n" "'type'.*plane"
+
+newMistake "$b1"; setEntry "$props" equationOfState "{ type tait; rho0 1000; c0 20; gamma 7; }"
+setEntry "$props" friction "{ type manning; n 0.03; }"
+badRun "sphProperties: manning friction with tait" vhSPHFoam sphProperties "friction.*tait"
+
 newMistake "$b1"; setEntry "$props" periodic "{ y 1; }"
 badRun "sphProperties: periodic y in 1-D" vhSPHFoam sphProperties periodic
 

@@ -104,7 +104,7 @@ void Foam::rasterBed::badFile
 ) const
 {
     FatalIOErrorInFunction(dict_)
-        << "Bed file " << file_ << " (entry 'file' of " << dict_.name()
+        << "Raster file " << file_ << " (entry 'file' of " << dict_.name()
         << ", format " << format_ << ")";
     if (line > 0)
     {

@@ -65,7 +65,12 @@ Foam::sphCase::sphCase(Time& runTime, const fvMesh& mesh)
         << ", hRatio " << model.hRatio() << nl
         << "    equation of state   " << model.eos().type() << nl
         << "    dissipation         " << model.dissipation().description().c_str() << nl
-        << "    bed                 " << model.bed().description().c_str() << nl
+        << "    bed                 " << model.bed().description().c_str() << nl;
+    if (model.friction().active())
+    {
+        Info<< "    bed friction        " << model.friction().description().c_str() << nl;
+    }
+    Info
         << "    walls               " << model.walls().size() << nl;
     if (model.periodic().any())
     {
@@ -157,6 +162,7 @@ void Foam::sphCase::start()
         model.setLastDeltaT(state.deltaT);
         model.setStepIndex(state.timeIndex);
         model.setDissipated(state.dissipatedEnergy, state.dissipationRate);
+        model.setFrictionWork(state.frictionWork);
         initialEnergy_ =
             stateDict.found("initialEnergy")
           ? state.initialEnergy
@@ -228,6 +234,8 @@ Foam::sphRunState Foam::sphCase::runState() const
     state.referenceDeltaT = timeControls_.referenceDeltaT();
     state.dissipatedEnergy = model_->dissipated();
     state.dissipationRate = model_->dissipationRate();
+    state.friction = model_->friction().active();
+    state.frictionWork = model_->frictionWork();
     state.initialEnergy = initialEnergy_;
     state.wallCrossings = checks_.wallCrossings();
     state.nParticles = returnReduce(model_->cloud().nLocal(), sumOp<label>());
@@ -375,6 +383,7 @@ void Foam::sphCase::writeLastGoodState()
     {
         model_->initialise();
         model_->setDissipated(lastGood_.dissipated, 0);
+        model_->setFrictionWork(lastGood_.frictionWork);
         runTime_.setTime(lastGood_.time, lastGood_.timeIndex);
         timeControls_.restart(lastGood_.deltaT, timeControls_.referenceDeltaT());
         writeTime();
@@ -453,6 +462,7 @@ void Foam::sphCase::evolve()
         lastGood_.timeIndex = runTime_.timeIndex() - 1;
         lastGood_.deltaT = timeControls_.lastDeltaT();
         lastGood_.dissipated = model_->dissipated();
+        lastGood_.frictionWork = model_->frictionWork();
         lastGood_.valid = true;
     }
 

@@ -84,6 +84,7 @@ class sphCase
             label timeIndex = 0;
             scalar deltaT = 0;
             scalar dissipated = 0;
+            scalar frictionWork = 0;
             bool valid = false;
         } lastGood_;
 

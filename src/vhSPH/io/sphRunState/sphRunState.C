@@ -17,6 +17,10 @@ Foam::dictionary Foam::sphRunState::dict() const
     d.add("firstDeltaT", referenceDeltaT);
     d.add("dissipatedEnergy", dissipatedEnergy);
     d.add("dissipationRate", dissipationRate);
+    if (friction)
+    {
+        d.add("frictionWork", frictionWork);
+    }
     d.add("initialEnergy", initialEnergy);
     d.add("wallCrossings", wallCrossings);
     d.add("nParticles", nParticles);
@@ -38,6 +42,8 @@ Foam::sphRunState Foam::sphRunState::read(const dictionary& d)
     s.referenceDeltaT = d.getOrDefault<scalar>("firstDeltaT", s.deltaT);
     s.dissipatedEnergy = d.getOrDefault<scalar>("dissipatedEnergy", 0);
     s.dissipationRate = d.getOrDefault<scalar>("dissipationRate", 0);
+    s.friction = d.found("frictionWork");
+    s.frictionWork = d.getOrDefault<scalar>("frictionWork", 0);
     s.initialEnergy = d.getOrDefault<scalar>("initialEnergy", 0);
     s.wallCrossings = d.getOrDefault<label>("wallCrossings", 0);
     s.nParticles = d.getOrDefault<label>("nParticles", -1);

@@ -9,7 +9,8 @@ Class
 Description
     What an exact restart needs beyond the particle fields, written as
     <time>/uniform/vhSPHState: the exact time and step index, the last step
-    and the reference step, the energy dissipated and its last rate, the
+    and the reference step, the energy dissipated and its last rate (and
+    the bed friction's part of it, written when there is friction), the
     initial energy (for the energy budget), the wall crossings so far and,
     in parallel, the cuts of the ranks' regions.
 
@@ -42,6 +43,8 @@ struct sphRunState
     scalar referenceDeltaT = 0;
     scalar dissipatedEnergy = 0;
     scalar dissipationRate = 0;
+    scalar frictionWork = 0;
+    bool friction = false;
     scalar initialEnergy = 0;
     label wallCrossings = 0;
     label nParticles = 0;

@@ -75,6 +75,7 @@ Foam::sphModel::sphModel
     eos_(equationOfState::New(dict, g)),
     dissipation_(sphDissipation::New(dict)),
     bed_(sphBed::New(dict, dim_, bounds)),
+    friction_(sphFriction::New(dict, dim_, bounds)),
     walls_(wallsDict, dim_, meshPtr),
     densityControls_(readDensityControls(dict, *eos_)),
     barrier_
@@ -107,6 +108,7 @@ Foam::sphModel::sphModel
     searchRadius_(),
     dissipated_(0),
     dissipationRate_(0),
+    frictionWork_(0),
     lastDeltaT_(0),
     stepIndex_(0),
     reorderInterval_
@@ -124,7 +126,7 @@ Foam::sphModel::sphModel
             "cloudName", "nDimensions", "kernel", "wallCorrection",
             "smoothingLength", "hRatio", "density", "neighbourMargin",
             "equationOfState", "dissipation", "periodic", "checks",
-            "wallBarrier", "reorderInterval", "meshFields", "bed"
+            "wallBarrier", "reorderInterval", "meshFields", "bed", "friction"
         }
     );
 
@@ -141,6 +143,16 @@ Foam::sphModel::sphModel
                 << exit(FatalIOError);
         }
         bed_->checkCovers(bounds);
+    }
+
+    // Bed friction acts on water columns of a depth
+    if (friction_->active() && !eos_->isShallowWater())
+    {
+        FatalIOErrorInFunction(friction_->dict())
+            << "Entry 'friction' of " << dict.name() << ": bed friction"
+            << " (type " << friction_->type() << ") is for the shallow-water"
+            << " equations; this case has equationOfState " << eos_->type()
+            << nl << exit(FatalIOError);
     }
 
     if (parallel_)
@@ -298,6 +310,8 @@ Foam::sphModel::totals Foam::sphModel::computeTotals() const
     reduce(t.potential, sumOp<scalar>());
     reduce(t.wallContact, sumOp<scalar>());
     t.dissipated = dissipated_;
+    t.friction = friction_->active();
+    t.frictionWork = frictionWork_;
     return t;
 }
 
@@ -363,7 +377,12 @@ void Foam::sphModel::writeTotals(Ostream& os, const totals& t, const scalar E0)
         << "    internal energy     " << t.internal << nl
         << "    potential energy    " << t.potential << nl
         << "    wall contact energy " << t.wallContact << nl
-        << "    dissipated energy   " << t.dissipated << nl
+        << "    dissipated energy   " << t.dissipated << nl;
+    if (t.friction)
+    {
+        os  << "    of it bed friction  " << t.frictionWork << nl;
+    }
+    os
         << "    energy + dissipated " << t.energy() + t.dissipated;
     if (mag(E0) > 0)
     {

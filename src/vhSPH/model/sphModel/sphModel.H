@@ -30,7 +30,9 @@ Description
     which is the leap-frog (59)-(61) with variable steps written as
     kick-drift-kick: the same positions and half-step velocities, with
     v(n) at the step for output, energies and restarts.  Viscous forces use
-    the predicted v(n+1/2) + dt/2 a(n).
+    the predicted v(n+1/2) + dt/2 a(n).  With bed friction (sphFriction),
+    its exact decay of the velocities over dt/2 comes before the first kick
+    and after the last (Strang splitting).
 
     Dictionary (constant/sphProperties; defaults in brackets):
     \verbatim
@@ -52,6 +54,8 @@ Description
         dissipation      { type none; }  // [none]
         bed              { type flat; }  // [flat] shallow water: plane,
                                          // raster, triSurface (sphBed)
+        friction         { type none; }  // [none] shallow water: manning,
+                                         // chezy (sphFriction)
         periodic         { y 1; }        // direction: length or (min max)
     \endverbatim
 
@@ -70,6 +74,7 @@ SourceFiles
 #include "equationOfState.H"
 #include "sphDissipation.H"
 #include "sphBed.H"
+#include "sphFriction.H"
 #include "sphWalls.H"
 #include "contactBarrier.H"
 #include "neighbourSearch.H"
@@ -103,6 +108,11 @@ public:
         scalar potential = 0;
         scalar wallContact = 0;
         scalar dissipated = 0;
+
+        //- The bed friction's work, part of dissipated (when friction
+        //- is on)
+        bool friction = false;
+        scalar frictionWork = 0;
 
         scalar energy() const
         {
@@ -172,6 +182,7 @@ private:
         autoPtr<equationOfState> eos_;
         autoPtr<sphDissipation> dissipation_;
         autoPtr<sphBed> bed_;
+        autoPtr<sphFriction> friction_;
         sphWalls walls_;
 
         //- Density controls
@@ -224,6 +235,9 @@ private:
         //- Energy dissipated so far, and the last dissipation rate
         scalar dissipated_;
         scalar dissipationRate_;
+
+        //- The bed friction's work so far (in dissipated_ too)
+        scalar frictionWork_;
 
         //- The last time step (for the second-order density guess)
         scalar lastDeltaT_;
@@ -298,6 +312,10 @@ private:
             //- v(n+1) = v(n+1/2) + dt/2 a(n+1)
             void kick(const scalar dt);
 
+            //- The bed friction's exact decay of the velocities over tau;
+            //- the kinetic energy it removed on this rank
+            scalar applyFriction(const scalar tau);
+
             //- Neighbour statistics
             void collectStatistics();
 
@@ -335,6 +353,7 @@ public:
             const equationOfState& eos() const { return *eos_; }
             const sphDissipation& dissipation() const { return *dissipation_; }
             const sphBed& bed() const { return *bed_; }
+            const sphFriction& friction() const { return *friction_; }
             const sphWalls& walls() const { return walls_; }
             const contactBarrier& barrier() const { return barrier_; }
             const periodicBox& periodic() const { return periodic_; }
@@ -353,6 +372,8 @@ public:
                 dissipated_ = e;
                 dissipationRate_ = rate;
             }
+            scalar frictionWork() const { return frictionWork_; }
+            void setFrictionWork(const scalar w) { frictionWork_ = w; }
             void setLastDeltaT(const scalar dt) { lastDeltaT_ = dt; }
             void setStepIndex(const label i) { stepIndex_ = i; }
             void setReflectCrossings(const bool b) { reflectCrossings_ = b; }
@@ -421,7 +442,8 @@ public:
             void info(Ostream& os) const;
 
             //- The totals, with the change of energy + dissipated energy
-            //- relative to E0 (when E0 is not zero)
+            //- (with the friction work) relative to E0 (when E0 is not
+            //- zero)
             static void writeTotals
             (
                 Ostream& os,

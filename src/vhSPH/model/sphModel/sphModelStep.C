@@ -21,9 +21,17 @@ Description
 
 bool Foam::sphModel::step(const scalar dt)
 {
+    // Bed friction: half a step of its exact decay before the Hamiltonian
+    // step and half after it (Strang splitting, sphFriction)
+    const bool friction = friction_->active();
+    scalar frictionLoss = 0;
     {
         scopedTimer timer(times_.integration);
         reorderParticles();
+        if (friction)
+        {
+            frictionLoss = applyFriction(0.5*dt);
+        }
         kickAndDrift(dt);
         if (!applyBoundaries())
         {
@@ -52,6 +60,13 @@ bool Foam::sphModel::step(const scalar dt)
         scopedTimer timer(times_.integration);
         kick(dt);
         dissipated_ += 0.5*dt*(rateOld + dissipationRate_);
+        if (friction)
+        {
+            frictionLoss += applyFriction(0.5*dt);
+            const scalar work = returnReduce(frictionLoss, sumOp<scalar>());
+            frictionWork_ += work;
+            dissipated_ += work;
+        }
         cloud_.clearHalo();
         collectStatistics();
     }
@@ -526,6 +541,16 @@ void Foam::sphModel::kick(const scalar dt)
         cloud_.velocity[i] =
             cloud_.halfStepVelocity[i] + (0.5*dt)*cloud_.acceleration[i];
     }
+}
+
+
+Foam::scalar Foam::sphModel::applyFriction(const scalar tau)
+{
+    // One virtual call; the particle loop is the law's template
+    return friction_->decay
+    (
+        cloud_, tau, gBed_, eos_->referenceDensity()
+    );
 }
 
 
