@@ -23,10 +23,13 @@ Foam::scalar Foam::sphFriction::decayVelocities
     const scalar* __restrict__ rho = cloud.density.cdata();
     const scalar* __restrict__ m = cloud.mass.cdata();
     const scalar* __restrict__ coeff = c.cdata();
+    const label* __restrict__ buffer = cloud.bufferOf.cdata();
     scalar removed = 0;
     #pragma omp parallel for schedule(static) reduction(+:removed)
     for (label i = 0; i < n; ++i)
     {
+        // an open boundary's buffer moves as prescribed
+        if (buffer[i] >= 0) continue;
         const scalar u2 = magSqr(u[i]);
         const scalar depth = rho[i]/rhoW;
         // exact solution of du/dt = -k|u|u over tau (sphFriction.H)

@@ -55,6 +55,17 @@ Foam::sphRelaxation::result Foam::sphRelaxation::relax(sphModel& model) const
     sphCloud& cloud = model.cloud();
     result r;
 
+    if (model.kernel().type() == "cubicSpline")
+    {
+        WarningInFunction
+            << "relaxation in system/sphSetParticlesDict with kernel"
+            << " cubicSpline (constant/sphProperties): the cubic spline's"
+            << " minimum of the energy pairs the particles (on a periodic"
+            << " square lattice at hRatio 1.3 the mean distance to the"
+            << " nearest particle fell to 0.45 dx), and the relaxation may"
+            << " not converge; kernel wendlandC2 relaxes to rest" << endl;
+    }
+
     cloud.velocity = Zero;
     model.distribute(true);
     model.initialise();
