@@ -182,3 +182,102 @@ then
         fail "2-D channel at t = $tl: max |d - d_b|/d_b $derr, max |u - u_b|/u_b $uerr (bars 1e-3), account $acc (1e-13)"
     fi
 fi
+
+# 6. The riemann boundary (incident wave in, outgoing waves out) -------------
+#
+# The 1-D channel with still water 0.1 m deep in 0 < x < 10 m (dx 0.04,
+# c = sqrt(g d) = 0.990 m/s), a riemann boundary at x = 0 with the incident
+# depth d_b(t) = 0.1 + a sin^2(pi t) for 0 < t < 1 s, and at x = 10 either
+# a riemann boundary (d_b = 0.1) or a reflecting wall (symmetry plane):
+#   a. still water (a = 0) stays still for 5 s: max |u| < 1e-3 c
+#   b. a hump a = 1 mm entering: at x = 3 its crest within 2% of a and its
+#      arrival within 2% of linear theory's 0.5 + x/c
+#   c. the hump leaving at x = 10: the largest |d - 0.1| at x = 7 after it
+#      has passed (10.5 < t < 15.5) over the incident crest there, the
+#      reflection coefficient, below 0.2; with the wall above 0.8
+#   d. a step to 0.11 m coming in (a mean flow 2 (c(0.11) - c(0.1)) =
+#      0.048 m/s: particles join the fluid at x = 0 and leave into the
+#      far buffer, which removes them): the account to 1e-13 at every
+#      write, and a restart at t = 6 bit-exact at t = 12
+waveCase="$VHSPH_TOP/tests/scripts/riemannCase.py"
+wave="$VHSPH_TOP/tests/scripts/riemannWave.py"
+# riemannPrepare DIR A FAR END WRITE [step]
+riemannPrepare()
+{
+    newCase shallowWater/channelFlow "$1"
+    /usr/bin/python3 "$waveCase" "$1" 0.1 "$2" 1 "$3" $6 || { fail "set-up of $1"; return 1; }
+    setEntry "$1/system/sphSetParticlesDict" dx 0.04
+    setEntry "$1/system/controlDict" endTime "$4"
+    setEntry "$1/system/controlDict" writeInterval "$5"
+    setEntry "$1/system/controlDict" writeFormat binary
+    setEntry "$1/system/controlDict" writePrecision 17
+    setEntry "$1/system/controlDict" functions "{}"
+}
+bar() { /usr/bin/python3 -c "import sys; sys.exit(not ($1))"; }
+
+rs="$runDir/riemann/still"
+riemannPrepare "$rs" 0 riemann 5 0.5 && solve "$rs" && {
+    read -r umax acc _ <<< "$(/usr/bin/python3 "$wave" "$rs" 0.1 3 0 2 5)"
+    if bar "$umax < 1e-3"
+    then
+        pass "riemann, still water for 5 s: max |u|/c $umax, account $acc"
+    else
+        fail "riemann, still water: max |u|/c $umax (bar 1e-3)"
+    fi
+}
+
+rw="$runDir/riemann/wave"
+rl="$runDir/riemann/wall"
+riemannPrepare "$rw" 0.001 riemann 15.5 0.05 && solve "$rw"
+riemannPrepare "$rl" 0.001 wall 15.5 0.05 && solve "$rl"
+read -r _ _ a3 t3 _ <<< "$(/usr/bin/python3 "$wave" "$rw" 0.1 3 0 8 15.5)"
+read -r _ _ a7 t7 r7 tr7 <<< "$(/usr/bin/python3 "$wave" "$rw" 0.1 7 0 10.5 15.5)"
+read -r _ _ w7 _ rw7 trw7 <<< "$(/usr/bin/python3 "$wave" "$rl" 0.1 7 0 10.5 15.5)"
+read -r ea et R Rw <<< "$(/usr/bin/python3 -c "
+import math; c = math.sqrt(9.81*0.1)
+print('%.4f %.4f %.3f %.3f' % ($a3/0.001 - 1, ($t3 - 0.5 - 3/c)/(3/c), $r7/$a7, $rw7/$w7))")"
+if bar "abs($ea) < 0.02 and abs($et) < 0.02"
+then
+    pass "riemann, incoming hump at x = 3: crest $a3 m (error $ea of a), arrival $t3 s (error $et of x/c)"
+else
+    fail "riemann, incoming hump at x = 3: crest error $ea, arrival error $et (bars 2%)"
+fi
+if bar "$R < 0.2 and $Rw > 0.8"
+then
+    pass "riemann, the hump leaving: reflection coefficient $R (|d - d0| $r7 at t = $tr7 over the crest $a7), a wall's $Rw"
+else
+    fail "riemann, the hump leaving: reflection coefficient $R (bar 0.2), a wall's $Rw (bar 0.8)"
+fi
+
+rf="$runDir/riemann/step"
+riemannPrepare "$rf" 0.01 riemann 12 1 step && {
+    (cd "$rf" && runApplication blockMesh && runApplication sphSetParticles) || fail "set-up of $rf"
+    cp -r "$rf" "$runDir/riemann/stepRestarted"
+    (cd "$rf" && runApplication vhSPHFoam) || fail "riemann step run"
+    read -r umax acc _ <<< "$(/usr/bin/python3 "$wave" "$rf" 0.1 3 0 2 12)"
+    created=$(sed -n 's/^ *created *\([0-9]*\);/\1/p' "$rf/12/uniform/vhSPHState")
+    removed=$(sed -n 's/^ *removed *\([0-9]*\);/\1/p' "$rf/12/uniform/vhSPHState")
+    if bar "$acc < 1e-13 and ${created:-0} > 0 and ${removed:-0} > 0"
+    then
+        pass "riemann, a step coming in: account $acc at every write ($created particles made, $removed removed)"
+    else
+        fail "riemann, a step coming in: account $acc (bar 1e-13), $created made, $removed removed"
+    fi
+    b="$runDir/riemann/stepRestarted" differ=""
+    setEntry "$b/system/controlDict" endTime 6
+    (cd "$b" && runApplication -s first vhSPHFoam) || fail "riemann step first part"
+    setEntry "$b/system/controlDict" endTime 12
+    (cd "$b" && runApplication -s second vhSPHFoam) || fail "riemann step second part"
+    for f in $fields
+    do
+        cmp -s "$rf/12/lagrangian/water/$f" "$b/12/lagrangian/water/$f" || differ="$differ $f"
+    done
+    cmp -s <(grep -v '^ *\(name\|index\)' "$rf/12/uniform/vhSPHState") \
+           <(grep -v '^ *\(name\|index\)' "$b/12/uniform/vhSPHState") || differ="$differ vhSPHState"
+    if grep -q "Restart from the written state at time 6" "$b/log.vhSPHFoam.second" && [ -z "$differ" ]
+    then
+        pass "riemann, restart at t = 6: identical at t = 12 ($fields, vhSPHState)"
+    else
+        fail "riemann, restart at t = 6: differs in:${differ:- (no restart)}"
+    fi
+}

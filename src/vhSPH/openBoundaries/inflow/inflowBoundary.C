@@ -34,9 +34,27 @@ Foam::openBoundaries::inflow::inflow
     const label dim
 )
 :
+    inflow(name, dict, index, dim, true)
+{}
+
+
+Foam::openBoundaries::inflow::inflow
+(
+    const word& name,
+    const dictionary& dict,
+    const label index,
+    const label dim,
+    const bool readVelocity
+)
+:
     sphOpenBoundary(name, dict, index, dim),
     depth_(Function1<scalar>::New("depth", dict_)),
-    velocity_(Function1<scalar>::New("velocity", dict_)),
+    velocity_
+    (
+        readVelocity
+      ? Function1<scalar>::New("velocity", dict_)
+      : autoPtr<Function1<scalar>>()
+    ),
     mass_(sphDict::getPositiveOrDefault(dict_, "particleMass", 0)),
     layers_(sphDict::getLabelInRangeOrDefault(dict_, "layers", 4, 2, 100)),
     newestLayer_(0)
@@ -56,7 +74,7 @@ void Foam::openBoundaries::inflow::spacings
 ) const
 {
     const scalar rhoW = model.eos().referenceDensity();
-    const scalar d = depth_->value(t);
+    const scalar d = bufferDepth(t);
     if (!(d > 0))
     {
         FatalIOErrorInFunction(dict_)
@@ -120,8 +138,10 @@ Foam::scalar Foam::openBoundaries::inflow::makeLayer
     label nAlong;
     spacings(model, t, ds, dn, nAlong, beta);
 
-    const scalar rho = rhoW*depth_->value(t);
-    const vector U = velocity_->value(t)*normal_;
+    const scalar rho = rhoW*bufferDepth(t);
+    // (a buffer without a prescribed velocity is given its speed by the
+    // boundary before the step)
+    const vector U = (velocity_.valid() ? velocity_->value(t) : 0)*normal_;
     const scalar C = pow(model.hRatio(), dim_)*mass_;     // rho h^d (8)
     const label me = Pstream::myProcNo();
 
@@ -218,11 +238,25 @@ void Foam::openBoundaries::inflow::check
 {
     sphOpenBoundary::check(mesh, startTime, endTime);
     checkCovers(depth_(), "depth", startTime, endTime);
-    checkCovers(velocity_(), "velocity", startTime, endTime);
+    if (velocity_.valid())
+    {
+        checkCovers(velocity_(), "velocity", startTime, endTime);
+    }
 }
 
 
 void Foam::openBoundaries::inflow::begin
+(
+    sphModel& model,
+    const scalar t,
+    label& nextId
+)
+{
+    beginBuffer(model, t, nextId);
+}
+
+
+void Foam::openBoundaries::inflow::beginBuffer
 (
     sphModel& model,
     const scalar t,
@@ -300,20 +334,7 @@ Foam::sphOpenBoundary::flows Foam::openBoundaries::inflow::apply
         }
     }
 
-    // A new layer a spacing behind the newest when that one is more than
-    // layers - 1.5 spacings from the segment (every rank alike)
-    for (;;)
-    {
-        scalar ds, dn, beta;
-        label nAlong;
-        spacings(model, t, ds, dn, nAlong, beta);
-        if (newestLayer_ < -(layers_ - 1.5)*dn)
-        {
-            break;
-        }
-        newestLayer_ -= dn;
-        makeLayer(model, t, newestLayer_, nextId, f.created);
-    }
+    addLayers(model, t, nextId, f.created);
 
     // The buffer moves with the prescribed velocity over the step
     const scalar u = velocity_->value(t);
@@ -325,6 +346,43 @@ Foam::sphOpenBoundary::flows Foam::openBoundaries::inflow::apply
             << "; an inflow's normal velocity cannot be negative" << nl
             << exit(FatalIOError);
     }
+    moveBuffer(model, u, dt);
+
+    return f;
+}
+
+
+void Foam::openBoundaries::inflow::addLayers
+(
+    sphModel& model,
+    const scalar t,
+    label& nextId,
+    label& nMade
+)
+{
+    for (;;)
+    {
+        scalar ds, dn, beta;
+        label nAlong;
+        spacings(model, t, ds, dn, nAlong, beta);
+        if (newestLayer_ < -(layers_ - 1.5)*dn)
+        {
+            break;
+        }
+        newestLayer_ -= dn;
+        makeLayer(model, t, newestLayer_, nextId, nMade);
+    }
+}
+
+
+void Foam::openBoundaries::inflow::moveBuffer
+(
+    sphModel& model,
+    const scalar u,
+    const scalar dt
+)
+{
+    sphCloud& cloud = model.cloud();
     const vector U = u*normal_;
     for (label i = 0; i < cloud.nLocal(); ++i)
     {
@@ -337,8 +395,6 @@ Foam::sphOpenBoundary::flows Foam::openBoundaries::inflow::apply
         }
     }
     newestLayer_ += dt*u;
-
-    return f;
 }
 
 
@@ -353,7 +409,7 @@ void Foam::openBoundaries::inflow::bufferState
     scalar ds, dn;
     label nAlong;
     spacings(model, t, ds, dn, nAlong, beta);
-    rho = model.eos().referenceDensity()*depth_->value(t);
+    rho = model.eos().referenceDensity()*bufferDepth(t);
 }
 
 

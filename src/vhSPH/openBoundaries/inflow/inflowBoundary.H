@@ -74,7 +74,9 @@ class inflow
 :
     public sphOpenBoundary
 {
-    // Private Data
+protected:
+
+    // Protected Data
 
         //- Depth and normal velocity in time
         autoPtr<Function1<scalar>> depth_;
@@ -91,7 +93,25 @@ class inflow
         scalar newestLayer_;
 
 
-    // Private Member Functions
+    // Protected Member Functions
+
+        //- The depth of the buffer at time t (the prescribed d_b(t))
+        virtual scalar bufferDepth(const scalar t) const
+        {
+            return depth_->value(t);
+        }
+
+        //- Make the buffer's first layers at time t (particleMass taken
+        //- from the cloud when not given; the layers checked against the
+        //- kernel's reach)
+        void beginBuffer(sphModel& model, const scalar t, label& nextId);
+
+        //- New layers a spacing behind the newest while that one is less
+        //- than layers - 1.5 spacings from the segment (every rank alike)
+        void addLayers(sphModel& model, const scalar t, label& nextId, label& nMade);
+
+        //- Give the buffer's particles the normal speed u for the step
+        void moveBuffer(sphModel& model, const scalar u, const scalar dt);
 
         //- The spacings (along, across) and number of particles of a layer
         //- made at time t, and beta (24) of its lattice
@@ -141,6 +161,17 @@ public:
             const dictionary& dict,
             const label index,
             const label dim
+        );
+
+        //- With or without the velocity entry (a derived type that sets
+        //- the buffer's velocity itself reads none)
+        inflow
+        (
+            const word& name,
+            const dictionary& dict,
+            const label index,
+            const label dim,
+            const bool readVelocity
         );
 
 
