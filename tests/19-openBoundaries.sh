@@ -281,3 +281,21 @@ riemannPrepare "$rf" 0.01 riemann 12 1 step && {
         fail "riemann, restart at t = 6: differs in:${differ:- (no restart)}"
     fi
 }
+
+# e. the step over 2 ranks against serial at t = 12 (the Shepard means are
+#    sums over the ranks: every rank moves the buffer alike)
+p="$runDir/riemann/stepNp2"
+riemannPrepare "$p" 0.01 riemann 12 1 step && {
+    cp "$runDir/np2/system/decomposeParDict" "$p/system/"
+    (cd "$p" && runApplication blockMesh && runApplication sphSetParticles && runApplication decomposePar \
+        && timeout 300 mpirun -np 2 --oversubscribe vhSPHFoam -parallel > log.vhSPHFoam 2>&1) \
+        || fail "riemann 2-rank run (see $p/log.*)"
+    read -r ns np dup miss dx du drho dmass <<< "$(/usr/bin/python3 "$compare" "$rf" "$p" 12)"
+    if [ "$ns" = "$np" ] && [ "$dup" = 0 ] && [ "$miss" = 0 ] \
+        && bar "$dx < 1e-9 and $dmass < 1e-14"
+    then
+        pass "riemann, 2 ranks vs serial at t = 12: $np particles, the same ids, max |dx|/L $dx, max |dU|/Umax $du, mass $dmass"
+    else
+        fail "riemann, 2 ranks vs serial at t = 12: particles $ns/$np, twice $dup, missing $miss, |dx|/L $dx, mass $dmass"
+    fi
+}
