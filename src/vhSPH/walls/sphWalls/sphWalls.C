@@ -295,7 +295,7 @@ void Foam::sphWalls::buildGhosts
             // at other angles do not commute: their corner has no exact
             // image system, and it is left with the single images
             label pairk = 0;
-            for (label k = 0; k < nW; ++k)
+            for (label k = 0; nPairs && k < nW; ++k)
             {
                 point gk;
                 tensor Jk;
