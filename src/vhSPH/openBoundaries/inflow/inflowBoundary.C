@@ -80,7 +80,7 @@ void Foam::openBoundaries::inflow::spacings
         FatalIOErrorInFunction(dict_)
             << "Entry 'depth' of open boundary '" << name_ << "' in "
             << dict_.name() << ": the depth at t = " << t << " is " << d
-            << "; an inflow needs a positive depth" << nl
+            << "; a " << type() << " boundary needs a positive depth" << nl
             << exit(FatalIOError);
     }
 
