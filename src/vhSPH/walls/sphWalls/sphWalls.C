@@ -268,19 +268,22 @@ void Foam::sphWalls::buildGhosts
     {
         const label begin = (n*b)/nBlocks;
         const label end = (n*(b + 1))/nBlocks;
+        // Each wall's image of the particle, and whether it is in reach
+        List<point> g(nW);
+        List<tensor> J(nW);
+        boolList near(nW);
         for (label i = begin; i < end; ++i)
         {
             forAll(mirrorWalls, k)
             {
-                point g;
-                tensor J;
                 scalar y;
-                walls_[mirrorWalls[k]].mirror(x[i], g, J, y);
-                if (y >= 0 && y < maxReach)
+                walls_[mirrorWalls[k]].mirror(x[i], g[k], J[k], y);
+                near[k] = y >= 0 && y < maxReach;
+                if (near[k])
                 {
-                    bPos[b].append(g);
+                    bPos[b].append(g[k]);
                     bParent[b].append(i);
-                    bJac[b].append(J);
+                    bJac[b].append(J[k]);
                     bIds[b].append(idBase + ids[i]*nW + k);
                 }
             }
@@ -295,35 +298,26 @@ void Foam::sphWalls::buildGhosts
             // at other angles do not commute: their corner has no exact
             // image system, and it is left with the single images
             label pairk = 0;
-            for (label k = 0; nPairs && k < nW; ++k)
+            for (label k = 0; k < nW; ++k)
             {
-                point gk;
-                tensor Jk;
-                scalar yk;
-                walls_[mirrorWalls[k]].mirror(x[i], gk, Jk, yk);
                 for (label l = k + 1; l < nW; ++l, ++pairk)
                 {
-                    if (!(yk >= 0 && yk < maxReach))
+                    if (!near[k] || !near[l])
                     {
                         continue;
                     }
-                    point gl, gkl, glk;
-                    tensor Jl, Jkl, Jlk;
-                    scalar yl, ykl, ylk;
-                    walls_[mirrorWalls[l]].mirror(x[i], gl, Jl, yl);
-                    if (!(yl >= 0 && yl < maxReach))
-                    {
-                        continue;
-                    }
-                    walls_[mirrorWalls[l]].mirror(gk, gkl, Jkl, ykl);
-                    walls_[mirrorWalls[k]].mirror(gl, glk, Jlk, ylk);
+                    point gkl, glk;
+                    tensor Jkl, Jlk;
+                    scalar ykl, ylk;
+                    walls_[mirrorWalls[l]].mirror(g[k], gkl, Jkl, ykl);
+                    walls_[mirrorWalls[k]].mirror(g[l], glk, Jlk, ylk);
                     if (mag(gkl - glk) > commuteTolerance*maxReach)
                     {
                         continue;
                     }
                     bPos[b].append(gkl);
                     bParent[b].append(i);
-                    bJac[b].append(Jkl & Jk);
+                    bJac[b].append(Jkl & J[k]);
                     bIds[b].append(idBase*(1 + nW) + ids[i]*nPairs + pairk);
                 }
             }
