@@ -55,7 +55,8 @@ Foam::sphRelaxation::result Foam::sphRelaxation::relax(sphModel& model) const
     sphCloud& cloud = model.cloud();
     result r;
 
-    if (model.kernel().type() == "cubicSpline")
+    // Measured in 2-D; the 1-D lakes over a bed relax with it
+    if (model.dim() > 1 && model.kernel().type() == "cubicSpline")
     {
         WarningInFunction
             << "relaxation in system/sphSetParticlesDict with kernel"
