@@ -13,7 +13,9 @@
 #      1.2 of the mean at every write, as the water moves
 #   3. a parallel restart is bit-exact against the uninterrupted run
 #   4. a fault on one rank stops every rank with its message, after the
-#      state before it is written in every processor directory
+#      state before it is written in every processor directory; a cloud
+#      decomposed without its cloudProperties (no particles) is an error
+#      that names that file
 #   5. reconstructPar gives the serial answer, and foamToVTK reads it
 #   6. SIGUSR1 to mpirun writes, stopAt writeNow ends a parallel run, each
 #      with a time in every processor directory, and a time that only some
@@ -226,6 +228,23 @@ then
     pass "a particle leaving the mesh on one rank stops both ranks (exit $rc), each with the message naming particle 80, after the state before it (t = $written) is written in every processor directory"
 else
     fail "fault on one rank: exit $rc, messages $nMsg, written '$written' (see $fc/log.vhSPHFoam)"
+fi
+
+# A cloud copied without its uniform/lagrangian/water/cloudProperties (which
+# says "geometry positions"): decomposePar then looks for barycentric
+# coordinates, finds none and writes no particles; the solver's error says
+# where to look
+nc="$runDir/noCloudProperties"
+rm -rf "$nc"; mkdir -p "$nc" && cp -r "$fc"/system "$fc"/constant "$fc"/0 "$nc"/ && rm -rf "$nc"/0/uniform
+(cd "$nc" && runApplication decomposePar \
+    && timeout 120 mpirun -np 2 --oversubscribe vhSPHFoam -parallel > log.vhSPHFoam 2>&1)
+rc=$?
+if [ $rc -ne 0 ] && [ $rc -ne 124 ] && grep -q "has no particles" "$nc/log.vhSPHFoam" \
+    && grep -q "uniform/lagrangian/water/cloudProperties" "$nc/log.vhSPHFoam"
+then
+    pass "a cloud decomposed without its cloudProperties (no particles on any processor): exit $rc, the error names uniform/lagrangian/water/cloudProperties"
+else
+    fail "cloud without cloudProperties: exit $rc (see $nc/log.vhSPHFoam)"
 fi
 
 # 5. reconstructPar and foamToVTK --------------------------------------------

@@ -13,8 +13,8 @@ At every written time (a twentieth of the period, three periods):
   - shoreline: the outermost particles against x = L/2 + s -+ a (T5), in m
   - centre: the centre of mass against L/2 + s(t) (T2), in m, and its
     amplitude in the last period against s0 (amplitude lost or gained)
-  - spurious velocity: max |u_I - u(t)| / (s0 omega) (the exact velocity
-    is the same everywhere)
+  - spurious velocity: max |u_I - u(t) e_x| / (s0 omega), both components
+    in 2-D (the exact velocity is the same everywhere, along x)
 and, from the solver's log (Totals at each write), the energy drift
 max |E - E0| over the largest kinetic energy rhoW M (s0 omega)^2/2.
 Results in validation.json; PASS/FAIL lines against bars of about 1.5 times
@@ -95,7 +95,10 @@ def main():
         r["shoreline"].append(float(shore))
         r["xc"].append(float(xc - 0.5*T.L))
         r["centre"].append(float(abs(xc - 0.5*T.L - T.shift(t))))
-        r["spuriousVelocity"].append(float(np.abs(d["U"][:, 0] - T.velocity(t)).max()/uAmp))
+        # |u_I - u(t) e_x|: in 2-D the y component too (the exact one is 0)
+        du = d["U"][:, :dim].copy()
+        du[:, 0] -= T.velocity(t)
+        r["spuriousVelocity"].append(float(np.sqrt((du**2).sum(axis=1)).max()/uAmp))
     times = np.array(r["times"])
     last = times >= times[-1] - T.PERIOD*(1 - 1e-6)
     r["amplitude"] = float(abs(0.5*(max(r["xc"][i] for i in np.where(last)[0])

@@ -132,8 +132,21 @@ void Foam::sphRunChecks::checkInitialCloud
     if (nTotal == 0)
     {
         FatalErrorInFunction
-            << "The cloud " << dir << " has no particles" << nl
-            << exit(FatalError);
+            << "The cloud " << dir << " has no particles" << nl;
+        if (Pstream::parRun())
+        {
+            // decomposePar reads a cloud's positions only where
+            // uniform/lagrangian/<cloud>/cloudProperties says "geometry
+            // positions"; without that file it looks for barycentric
+            // coordinates and, finding none, writes no particles
+            FatalError
+                << "    (on every processor; if the undecomposed case has"
+                << " particles, check that decomposePar found them: it"
+                << " reads their positions only when <time>/uniform/lagrangian/"
+                << dir.name() << "/cloudProperties, written by sphSetParticles"
+                << " beside the cloud, says geometry positions)" << nl;
+        }
+        FatalError << exit(FatalError);
     }
 
     for (label i = 0; i < n; ++i)
