@@ -359,12 +359,24 @@ decomposition "$n" 2 simple "(2 1 1)"
 (cd "$n" && runApplication decomposePar) || fail "names: decomposePar"
 (cd "$n" && exec mpirun -np 2 --oversubscribe vhSPHFoam -parallel > log.vhSPHFoam 2>&1) &
 pid=$!
+# waitTimes N: until processor0 holds N written times (or the run ended, or
+# 300 s): the edits come between writes however loaded the machine is
+waitTimes()
+{
+    local k=0
+    while [ "$(cd "$n/processor0" 2>/dev/null && ls -d [0-9]* 2>/dev/null | wc -l)" -lt "$1" ] \
+        && kill -0 $pid 2> /dev/null && [ $k -lt 1500 ]
+    do
+        sleep 0.2; k=$((k + 1))
+    done
+}
+w=1
 for maxCo in 0.29 0.3 0.29
 do
-    sleep 2
+    w=$((w + 3)); waitTimes $w
     setEntry "$n/system/controlDict" maxCo $maxCo
 done
-sleep 2
+waitTimes 13
 setEntry "$n/system/controlDict" stopAt writeNow
 wait $pid
 rc=$?
