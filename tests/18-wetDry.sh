@@ -63,7 +63,7 @@ basin "$floor" "minH 0.04;" && (cd "$floor" && runApplication vhSPHFoam) || fail
 read svB l1B eB sB nB <<< "$(figures "$base")"
 read svF l1F eF sF nF <<< "$(figures "$floor")"
 
-# 1. The edge: measured 1.32 and 0.210 s0 omega, L1 6.63e-3 and 5.23e-3,
+# 1. The edge: measured 1.32 and 0.236 s0 omega (|u - u(t) e_x|, both components), L1 6.63e-3 and 5.23e-3,
 # 849 and 220 steps, 124 particles at the floor
 ok=$(/usr/bin/python3 -c "print(int($svF < 0.32 and $svF < 0.4*$svB and $l1F <= $l1B and $nF > 0 and $sF < $sB))")
 msg="basin2D dx 0.04, 1.003 s, minH 0.04: largest spurious velocity $svF s0 omega (without minH $svB; bars 0.32 and 0.4 of that), depth L1 $l1F (without $l1B; bar: no larger), $nF particles at the floor, $sF steps (without $sB)"
