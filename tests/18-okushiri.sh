@@ -14,8 +14,9 @@
 #   2. tutorials/shallowWater/okushiri at dx 0.04 (./Allrun -fast) to
 #      22.5 s: validate.py --fast, the gauges' RMS, peaks and lags, the
 #      still lake and the mass account against its bars
-#   3. the same on 2 ranks to t = 8 s: the serial run's steps and particles,
-#      positions within 1e-9
+#   3. the same on 2 ranks (decomposePar, mpirun -np 2 vhSPHFoam -parallel)
+#      to 22.5 s: the serial run bit for bit (steps, particles, positions,
+#      velocities, densities)
 . "$(dirname "$0")/lib.sh" "$1"
 
 bar() { /usr/bin/python3 -c "import sys; sys.exit(not ($1))"; }
@@ -101,12 +102,12 @@ fi
     | sed "s/^\(PASS\|FAIL\) okushiri/\1 $testName: okushiri/"
 grep -v -E '^(PASS|FAIL) ' "$ok/fast/log.python3.validate" 2>/dev/null | sed "s/^/INFO $testName: /"
 
-# 3. the fast variant on 2 ranks to t = 8 s, against the serial run of 2 ---
-# (the wave has come in and particles have been made and removed at x = 0):
-# the same steps and particles, none lost or twice, positions within 1e-9
-# of the domain (measured 1.4e-11 at 8 s; round-off differences of the
-# ranks' sums grow in the run-up, to 5e-10 at 10 s and 5e-5 at 14 s)
-if [ -f "$ok/fast/8/lagrangian/water/positions" ]
+# 3. the fast variant on 2 ranks to 22.5 s, against the serial run of 2: bit
+# for bit (the positions from exactPositions, which decomposePar carries as
+# it is, and the riemann boundary's means summed in the order of the ids;
+# before, round-off from the barycentric coordinates and the ranks' partial
+# sums grew in the run-up to 5.5e-5 of the domain at 14 s)
+if [ -f "$ok/fast/22.5/lagrangian/water/positions" ]
 then
     if [ "$(id -u)" -eq 0 ]
     then
@@ -115,26 +116,33 @@ then
     op="$runDir/okushiriParallel"
     rm -rf "$op"; mkdir -p "$op"
     cp -r "$ok/fast/system" "$ok/fast/constant" "$ok/fast/data" "$ok/fast/0" "$op/"
-    setEntry "$op/system/controlDict" endTime 8
     setEntry "$op/system/controlDict" functions "{}"
     if (cd "$op" && runApplication decomposePar \
-        && OMP_NUM_THREADS=1 timeout 600 mpirun -np 2 --oversubscribe vhSPHFoam -parallel > log.vhSPHFoam 2>&1)
+        && OMP_NUM_THREADS=1 timeout 900 mpirun -np 2 --oversubscribe vhSPHFoam -parallel > log.vhSPHFoam 2>&1)
     then
-        read -r ns np dup miss dx du drho dmass <<< \
-            "$(/usr/bin/python3 "$VHSPH_TOP/tests/scripts/compareClouds.py" "$ok/fast" "$op" 8)"
-        ss=$(awk '/^Time = /{t = $3} /^Time = /&&t <= 8 + 1e-9{n++} END{print n + 0}' "$ok/fast/log.vhSPHFoam")
+        worst=
+        for t in 8 14 18 22.5
+        do
+            read -r ns np dup miss dx du drho dmass <<< \
+                "$(/usr/bin/python3 "$VHSPH_TOP/tests/scripts/compareClouds.py" "$ok/fast" "$op" $t)"
+            if ! { [ "$ns" = "$np" ] && [ "$dup" = 0 ] && [ "$miss" = 0 ] \
+                && bar "$dx == 0 and $du == 0 and $drho == 0 and $dmass == 0"; }
+            then
+                worst="$worst t = $t: particles $ns/$np, twice $dup, lost $miss, |dx|/L $dx, |dU|/Umax $du, |drho|/rho $drho;"
+            fi
+        done
+        ss=$(grep -c '^Time = ' "$ok/fast/log.vhSPHFoam")
         sp=$(grep -c '^Time = ' "$op/log.vhSPHFoam")
         made=$(grep "particles made" "$op/log.vhSPHFoam" | tail -1 | sed 's/.*(\(.*\))/\1/')
-        if [ "$ss" = "$sp" ] && [ "$ns" = "$np" ] && [ "$dup" = 0 ] && [ "$miss" = 0 ] \
-            && bar "$dx < 1e-9 and $dmass < 1e-14"
+        if [ "$ss" = "$sp" ] && [ -z "$worst" ]
         then
-            pass "okushiri -fast on 2 ranks to t = 8 s: $sp steps as in serial, $np particles ($made), none lost or twice; max |dx|/L $dx, max |dU|/Umax $du, mass $dmass"
+            pass "okushiri -fast on 2 ranks to 22.5 s: bit for bit the serial run ($sp steps; at 8, 14, 18 and 22.5 s every particle's position, velocity and density; $np particles at the end, $made)"
         else
-            fail "okushiri -fast on 2 ranks to t = 8 s: steps $ss/$sp, particles $ns/$np, twice $dup, lost $miss, |dx|/L $dx, mass $dmass"
+            fail "okushiri -fast on 2 ranks: steps $ss/$sp;$worst"
         fi
     else
         fail "okushiri -fast on 2 ranks (see $op/log.*)"
     fi
 else
-    fail "okushiri -fast on 2 ranks: no serial result at 8 s to compare with"
+    fail "okushiri -fast on 2 ranks: no serial result at 22.5 s to compare with"
 fi

@@ -174,6 +174,46 @@ Foam::sphCloudIO::contents Foam::sphCloudIO::read
     }
 
     const label n = x.size();
+
+    // The positions to the last bit: decomposePar and reconstructPar write
+    // barycentric coordinates, whose Cartesian positions differ from the
+    // written ones by round-off (so a parallel run started from them was
+    // not the serial one); they carry exactPositionsName, written beside
+    // positions, as any field.  Used only where it is the same cloud: within
+    // 1e-9 of the mesh's size of the positions (an edited positions file
+    // wins, with a warning)
+    {
+        vectorField exact;
+        if
+        (
+            readOptionalField
+            (
+                mesh_, timeName, cloudName_, exactPositionsName, n, exact
+            )
+        )
+        {
+            const scalar tol = 1e-9*mag(mesh_.bounds().span());
+            label nOff = 0;
+            forAll(x, i)
+            {
+                nOff += mag(exact[i] - x[i]) > tol;
+            }
+            if (nOff)
+            {
+                WarningInFunction
+                    << nOff << " of the " << n << " particles of "
+                    << dir/exactPositionsName << " are more than " << tol
+                    << " from their positions in " << dir
+                    << " (positions edited since it was written?): the"
+                    << " positions are used" << nl << endl;
+            }
+            else
+            {
+                x.transfer(exact);
+            }
+        }
+    }
+
     cloud.setSize(n);
     cloud.position.transfer(x);
     result.found = true;
@@ -534,6 +574,23 @@ void Foam::sphCloudIO::writePositions
 }
 
 
+void Foam::sphCloudIO::writeExactPositions(const vectorField& x)
+{
+    autoPtr<OFstream> osPtr
+    (
+        openFile
+        (
+            fileName("lagrangian")/cloudName_, exactPositionsName,
+            "vectorField", writeFormat_
+        )
+    );
+    osPtr->precision(17);
+    *osPtr << x << nl;
+    IOobject::writeEndDivider(*osPtr);
+    checkStream(*osPtr);
+}
+
+
 void Foam::sphCloudIO::writeField(const word& name, const scalarField& fld)
 {
     autoPtr<OFstream> osPtr
@@ -605,6 +662,7 @@ void Foam::sphCloudIO::writeCloud
             if (info.has(sphCloud::geometry))
             {
                 writePositions(cloud.position, cells);
+                writeExactPositions(cloud.position);
             }
             else
             {

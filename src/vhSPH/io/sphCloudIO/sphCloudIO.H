@@ -95,6 +95,9 @@ class sphCloudIO
 
 public:
 
+    //- The field of the positions to the last bit (see read)
+    static constexpr const char* exactPositionsName = "exactPositions";
+
     //- What a directory holds
     struct contents
     {
@@ -149,6 +152,12 @@ public:
 
             //- Positions (ASCII, 17 digits) with the cell of each particle
             void writePositions(const vectorField& x, const labelUList& cells);
+
+            //- The same positions as a vector field (exactPositionsName, 17
+            //- digits in ASCII), which decomposePar and reconstructPar
+            //- carry unchanged where they turn positions into barycentric
+            //- coordinates
+            void writeExactPositions(const vectorField& x);
 
             void writeField(const word& name, const scalarField& fld);
             void writeField(const word& name, const vectorField& fld);

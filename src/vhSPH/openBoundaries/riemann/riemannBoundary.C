@@ -9,6 +9,7 @@
 #include "shallowWater.H"
 #include "sphDictionaryChecks.H"
 #include "PstreamReduceOps.H"
+#include "orderedSum.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -79,8 +80,10 @@ void Foam::openBoundaries::riemann::fluidInside
     const scalar rhoW = model.eos().referenceDensity();
     const sphKernel& kernel = model.kernel();
 
+    // (summed in the order of the particles' ids: the same on any number of
+    // ranks, and the same in parallel as in serial)
     const sphCloud& cloud = model.cloud();
-    scalar sumW = 0, sumWu = 0, sumWd = 0;
+    orderedSum<3> sums;
     for (label i = 0; i < cloud.nLocal(); ++i)
     {
         const point& x = cloud.position[i];
@@ -91,13 +94,17 @@ void Foam::openBoundaries::riemann::fluidInside
         const scalar w =
             kernel.W(mag(across(x) - xiProbe), hProbe)
            *cloud.mass[i]/cloud.density[i];
-        sumW += w;
-        sumWu += w*(cloud.velocity[i] & normal_);
-        sumWd += w*cloud.density[i]/rhoW;
+        if (w > 0)
+        {
+            sums.add
+            (
+                cloud.id[i],
+                {w, w*(cloud.velocity[i] & normal_), w*cloud.density[i]/rhoW}
+            );
+        }
     }
-    reduce(sumW, sumOp<scalar>());
-    reduce(sumWu, sumOp<scalar>());
-    reduce(sumWd, sumOp<scalar>());
+    const orderedSum<3>::terms total(sums.sums());
+    const scalar sumW = total[0], sumWu = total[1], sumWd = total[2];
     if (!(sumW > 0))
     {
         FatalIOErrorInFunction(dict_)
