@@ -6,9 +6,10 @@
 #      hierarchical decompositions), the dry dam on 3 (h grows tenfold), the
 #      periodic strip on 4 with a flow across its periodic sides (particles
 #      migrate across periodic and processor boundaries), and a Newtonian
-#      viscosity (its stresses pass through the halo): the same number of
-#      steps, no particle lost or twice, positions within 1e-9 of the
-#      domain, mass exact
+#      viscosity (its stresses pass through the halo): bit for bit the
+#      serial run (the same steps, no particle lost or twice, every
+#      particle's position, velocity and density identical; positions
+#      through decomposePar by exactPositions)
 #   2. balance: the strip decomposed along x keeps its largest rank within
 #      1.2 of the mean at every write, as the water moves
 #   3. a parallel restart is bit-exact against the uninterrupted run
@@ -16,7 +17,7 @@
 #      state before it is written in every processor directory; a cloud
 #      decomposed without its cloudProperties (no particles) is an error
 #      that names that file
-#   5. reconstructPar gives the serial answer, and foamToVTK reads it
+#   5. reconstructPar gives the serial answer bit for bit, and foamToVTK reads it
 #   6. SIGUSR1 to mpirun writes, stopAt writeNow ends a parallel run, each
 #      with a time in every processor directory, and a time that only some
 #      processors hold (an interrupted write) is removed at the start; with
@@ -86,11 +87,11 @@ same()
     read -r ns np dup miss dx du drho dmass <<< "$figs"
     local ss=$(steps "$s") sp=$(steps "$p")
     if [ "$ss" = "$sp" ] && [ "$ns" = "$np" ] && [ "$dup" = 0 ] && [ "$miss" = 0 ] \
-        && /usr/bin/python3 -c "import sys; sys.exit(not ($dx < 1e-9 and $dmass < 1e-14))"
+        && /usr/bin/python3 -c "import sys; sys.exit(not ($dx == 0 and $du == 0 and $drho == 0 and $dmass < 1e-14))"
     then
-        pass "$name: $ss steps in both, $np particles, none lost or twice; at t = $t max |dx|/L $dx, max |dU|/Umax $du, max |drho|/rho $drho, mass $dmass"
+        pass "$name: bit for bit, $ss steps in both, $np particles, none lost or twice; at t = $t max |dx|/L $dx, max |dU|/Umax $du, max |drho|/rho $drho, mass $dmass"
     else
-        fail "$name: steps $ss/$sp, particles $ns/$np, twice $dup, lost $miss, |dx|/L $dx, mass $dmass"
+        fail "$name: steps $ss/$sp, particles $ns/$np, twice $dup, lost $miss, |dx|/L $dx, |dU|/Umax $du, |drho|/rho $drho, mass $dmass (bit for bit expected)"
     fi
 }
 
@@ -258,9 +259,9 @@ read -r ns np dup miss dx du drho dmass <<< "$figs"
 vtp=$(ls "$p"/VTK/lagrangian/water/*_*.vtp 2>/dev/null | tail -1)
 nvtk=$(grep -o "NumberOfPoints=.[0-9]*" "$vtp" 2>/dev/null | head -1 | tr -dc 0-9)
 if [ "$np" = "$ns" ] && [ "$dup" = 0 ] && [ "$miss" = 0 ] && [ "${nvtk:-0}" = "$ns" ] \
-    && /usr/bin/python3 -c "import sys; sys.exit(not ($dx < 1e-9))"
+    && /usr/bin/python3 -c "import sys; sys.exit(not ($dx == 0 and $du == 0 and $drho == 0))"
 then
-    pass "reconstructPar gives back the $np particles with the serial answer (|dx|/L $dx) and foamToVTK writes them ($nvtk points)"
+    pass "reconstructPar gives back the $np particles with the serial answer bit for bit (exactPositions; |dx|/L $dx, |dU|/Umax $du) and foamToVTK writes them ($nvtk points)"
 else
     fail "reconstructPar: particles $np of $ns, twice $dup, lost $miss, |dx|/L $dx, VTK points '$nvtk'"
 fi

@@ -148,7 +148,17 @@ class Case:
         (the boundary particles of walls, wallOf >= 0, are left out)."""
         d = os.path.join(self.path, time_name, "lagrangian", self.cloud_name)
         data = {"positions": read_positions(os.path.join(d, "positions"))}
-        names = fields or [f for f in os.listdir(d) if f != "positions"]
+        # the positions to the last bit, where reconstructPar (or
+        # decomposePar) went through barycentric coordinates: exactPositions,
+        # as the solver takes it (within 1e-9 of the cloud's extent)
+        exact = os.path.join(d, "exactPositions")
+        if os.path.isfile(exact):
+            x = np.asarray(read_field(exact)).reshape(-1, 3)
+            p = data["positions"]
+            if x.shape == p.shape and (len(p) == 0 or np.abs(x - p).max()
+                                       <= 1e-9*max(np.ptp(p, axis=0).max(), 1e-300)):
+                data["positions"] = x
+        names = fields or [f for f in os.listdir(d) if f not in ("positions", "exactPositions")]
         for name in names:
             p = os.path.join(d, name)
             if os.path.isfile(p):
