@@ -231,6 +231,30 @@ good="$runDir/good2D"
 cp -r "$b2" "$good"
 goodRun "unmodified 2-D base, two writes" vhSPHFoam "$good" 0.005 0.01
 
+# positions edited after sphSetParticles wrote exactPositions beside them:
+# the edit wins, with a warning naming exactPositions
+good="$runDir/editedPositions"
+cp -r "$b2" "$good"
+/usr/bin/python3 - "$good/0/lagrangian/water/positions" <<'PY'
+import re, sys
+path = sys.argv[1]
+text = open(path).read()
+rows = list(re.finditer(r"^\((\S+) (\S+) (\S+)\) (\d+)$", text, re.M))
+m = rows[5]
+line = "(%r %s %s) %s" % (float(m.group(1)) + 0.01, m.group(2), m.group(3), m.group(4))
+open(path, "w").write(text[:m.start()] + line + text[m.end():])
+PY
+if goodRun "positions edited after exactPositions was written" vhSPHFoam "$good" 0.005
+then
+    if grep -q "exactPositions.* are more than" "$good/log.vhSPHFoam" \
+        && grep -q "1 of the" "$good/log.vhSPHFoam"
+    then
+        pass "edited positions: the warning names exactPositions and the one particle edited"
+    else
+        fail "edited positions: no warning naming exactPositions and 1 particle (see $good/log.vhSPHFoam)"
+    fi
+fi
+
 
 #------------------------------------------------------------------------------
 # constant/sphProperties (vhSPHFoam)
