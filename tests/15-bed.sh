@@ -3,9 +3,10 @@
 # and step relaxed to rest and run for 5 s, the 2-D hill at dx = 0.2 for
 # 5 s (max |u|/sqrt(g d), max |eta - eta0|/d against bars), Thacker's lens
 # for one period (depth L1, shoreline, centre, energy drift), massIterations
-# (the density solution reproduces the prescribed depth); and that the
-# checks bite: the same set-ups run over a flat bed (the bed term gone)
-# must move and fail them
+# (the density solution reproduces the prescribed depth); the still lake
+# over the Okushiri bed (lakeAtRest/okushiri); and that the checks bite: the
+# same set-ups run over a flat bed (the bed term gone) must move and fail
+# them, and the Okushiri lake relaxed as the tutorial (10 s, no quench)
 . "$(dirname "$0")/lib.sh" "$1"
 
 tut="$VHSPH_TOP/tutorials/shallowWater"
@@ -36,6 +37,34 @@ for key, bar in (("speed", 9e-5), ("eta", 4.7e-3)):
     v = r["max_" + key]
     print("%s 15-bed: hill (dx 0.2, 5 s): max %s below %g (%.3e)" % ("PASS" if v < bar else "FAIL", key, bar, v))
 PY
+
+# The still lake over the Okushiri bed (lakeAtRest/okushiri, dx 0.04, 10 s):
+# the deep water (depth > 3 cm) still to 1e-3 sqrt(g d) over 5 s, the
+# shoreline and eta against the bars of validate.py; and that the checks
+# bite: the tutorial's relaxation (10 s, no quench) must fail them
+ok="$lake/okushiri"
+newCase shallowWater/lakeAtRest/okushiri "$ok"
+/usr/bin/python3 "$tut/okushiri/makeBed.py" "$ok" > /dev/null || fail "the Okushiri bed"
+if solve "$ok"
+then
+    /usr/bin/python3 "$lake/validate.py" --dir "$lake" okushiri
+fi
+okq="$runDir/noQuench/lakeAtRest"
+newCase shallowWater/lakeAtRest/okushiri "$okq/okushiri"
+cp "$tut"/lakeAtRest/*.py "$okq/"
+cp "$ok/constant/bed.xyz" "$okq/okushiri/constant/"
+setEntry "$okq/okushiri/system/controlDict" endTime 2
+foamDictionary -entry relaxation.quenchTime -remove "$okq/okushiri/system/sphSetParticlesDict" > /dev/null
+setEntry "$okq/okushiri/system/sphSetParticlesDict" relaxation.time 10
+if solve "$okq/okushiri"
+then
+    if /usr/bin/python3 "$okq/validate.py" --dir "$okq" okushiri > "$okq/log.validate" 2>&1
+    then
+        fail "the Okushiri still-lake checks pass with the tutorial's relaxation (10 s, no quench)"
+    else
+        pass "the Okushiri still-lake checks fail with the tutorial's relaxation (10 s, no quench): $(grep -c FAIL "$okq/log.validate") FAIL lines"
+    fi
+fi
 
 # massIterations: the masses make the density solution the prescribed depth
 m="$runDir/massIterations/bump"

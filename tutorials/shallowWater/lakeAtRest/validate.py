@@ -15,9 +15,13 @@ after the start, from the particles:
     eta   = max |eta_I - eta0| / d_max,   eta_I = b(x_I) + depth_I
 
 (d_max the largest depth, 0.5 m), and for the step the same away from it
-(|x - 12.5| > 0.2 m, 3 h).  The largest over the run go to validation.json;
---assert checks them against bars of about 1.5 times the measured figures
-(README, Validation).
+(|x - 12.5| > 0.2 m, 3 h).  okushiri: the still lake of the Okushiri
+tutorial (2-D, its bed, eta0 = 0.13535 m, d_max 0.134 m), the same figures
+also over the water deeper than SHORE = 3 cm ("interior": the deep water
+and its bed step at x = 1.98 m) and over the shallower ("shore"), and the interior's speed over the first
+EARLY = 5 s.  The
+largest over the run go to validation.json; --assert checks them against
+bars of about 1.5 times the measured figures (README, Validation).
 """
 import argparse
 import json
@@ -30,13 +34,21 @@ sys.path.insert(0, os.path.join(os.environ.get("VHSPH_PROJECT_DIR", ""), "tutori
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
 import vhsphcase  # noqa: E402
 
-G, ETA0 = 9.81, 0.5
+G = 9.81
+ETA0 = {"bump": 0.5, "step": 0.5, "hill": 0.5, "okushiri": 0.13535}
+SHORE = 0.03
+EARLY = 5.0
 
 # bars on the relaxed cases (the tutorial's resolution, 10 s)
 BARS = {
     "bump": {"speed": 3.5e-4, "eta": 1.6e-3},
     "step": {"speed": 5e-4, "eta": 0.27, "etaAway": 1.4e-2},
     "hill": {"speed": 1.2e-4, "eta": 1.6e-3},
+    # measured at dx 0.04 (relaxed 100 s, quenched): 3.2e-2, 9.9e-2 (the
+    # islands' shores), deep 3.2e-3 and 2.4e-2 (the bed step at x = 1.98),
+    # the deep water over 5 s 4.4e-4: its bar is issue 14's 1e-3
+    "okushiri": {"speed": 5e-2, "eta": 0.15, "speedInterior": 5e-3,
+                 "etaInterior": 3.5e-2, "speedInteriorEarly": 1e-3},
 }
 
 
@@ -45,20 +57,32 @@ def measure(path, kind):
     out = {"times": [], "speed": [], "eta": []}
     if kind == "step":
         out["etaAway"] = []
+    parts = ("Interior", "Shore") if kind == "okushiri" else ()
+    for p in parts:
+        out["speed" + p], out["eta" + p] = [], []
     for tn in c.times()[1:]:
         d = c.cloud(tn, ["U", "eta", "depth"])
         dmax = d["depth"].max()
-        e = np.abs(d["eta"] - ETA0)/dmax
+        e = np.abs(d["eta"] - ETA0[kind])/dmax
+        u = np.sqrt((d["U"]**2).sum(axis=1))/np.sqrt(G*dmax)
         out["times"].append(float(tn))
-        out["speed"].append(float(np.sqrt((d["U"]**2).sum(axis=1)).max()/np.sqrt(G*dmax)))
+        out["speed"].append(float(u.max()))
         out["eta"].append(float(e.max()))
         if kind == "step":
             away = np.abs(d["positions"][:, 0] - 12.5) > 0.2
             out["etaAway"].append(float(e[away].max()))
+        for p in parts:
+            sel = (d["depth"] > SHORE) == (p == "Interior")
+            out["speed" + p].append(float(u[sel].max()))
+            out["eta" + p].append(float(e[sel].max()))
     out["n"] = int(len(d["U"])) if out["times"] else 0
     for k in list(out):
         if isinstance(out[k], list) and k != "times" and out[k]:
             out["max_" + k] = max(out[k])
+    if parts:
+        # the deep water over the first EARLY seconds
+        early = [u for t, u in zip(out["times"], out["speedInterior"]) if t <= EARLY + 1e-9]
+        out["max_speedInteriorEarly"] = max(early) if early else float("nan")
     return out
 
 
@@ -88,7 +112,7 @@ def main():
     ap.add_argument("--dir", default=os.path.dirname(os.path.abspath(__file__)))
     ap.add_argument("--assert", dest="check", action="store_true")
     ap.add_argument("--plots", action="store_true")
-    ap.add_argument("cases", nargs="*", default=["bump", "step", "hill"])
+    ap.add_argument("cases", nargs="*", default=["bump", "step", "hill", "okushiri"])
     a = ap.parse_args()
 
     res, checks = {}, []
@@ -107,6 +131,10 @@ def main():
                 % (name, r["n"], r["times"][-1], r["max_speed"], r["max_eta"])
             if kind == "step":
                 line += " (%.3e away from the step)" % r["max_etaAway"]
+            if kind == "okushiri":
+                line += "; depth > %g m: %.3e, %.3e; shallower: %.3e, %.3e" % (
+                    SHORE, r["max_speedInterior"], r["max_etaInterior"],
+                    r["max_speedShore"], r["max_etaShore"])
             print(line)
             if sub == "":
                 for k, bar in BARS[kind].items():

@@ -19,11 +19,23 @@ Foam::sphRelaxation::sphRelaxation(const dictionary& dict)
     tolerance_(sphDict::getInRangeOrDefault(dict, "tolerance", 1e-4, 1e-12, 1)),
     damping_(sphDict::getPositiveOrDefault(dict, "damping", 0.1*time_)),
     maxCo_(sphDict::getInRangeOrDefault(dict, "maxCo", 0.3, 1e-6, 1)),
-    jitter_(sphDict::getInRangeOrDefault(dict, "jitter", 0, 0, 0.25))
+    jitter_(sphDict::getInRangeOrDefault(dict, "jitter", 0, 0, 0.25)),
+    quenchTime_
+    (
+        sphDict::getInRangeOrDefault(dict, "quenchTime", 0, 0, time_)
+    ),
+    quenchDamping_
+    (
+        sphDict::getPositiveOrDefault(dict, "quenchDamping", 0.05)
+    )
 {
     sphDict::checkKeywords
     (
-        dict, {"time", "tolerance", "damping", "maxCo", "jitter"}
+        dict,
+        {
+            "time", "tolerance", "damping", "maxCo", "jitter",
+            "quenchTime", "quenchDamping"
+        }
     );
 }
 
@@ -200,8 +212,12 @@ Foam::sphRelaxation::result Foam::sphRelaxation::relax(sphModel& model) const
         speeds(vMax, cMax, kinetic);
         const scalar aSpeed = residualSpeed(cloud);
 
-        // the weak damping
-        const scalar factor = std::exp(-dt/damping_);
+        // the weak damping; over the last quenchTime seconds the quench's
+        // (the slow local modes of a shoreline, which the weak damping and
+        // the stops of the whole cloud leave ringing)
+        const bool quench = r.time > time_ - quenchTime_;
+        const scalar factor =
+            std::exp(-dt/(quench ? quenchDamping_ : damping_));
         if (power > 0)
         {
             const scalar mix = f2 > 0 ? alpha*std::sqrt(v2/f2) : 0;

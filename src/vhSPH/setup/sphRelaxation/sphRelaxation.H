@@ -32,8 +32,24 @@ Description
             maxCo       0.3;    // Courant number of its steps [0.3]
             jitter      0.05;   // first move each particle this fraction
                                 // of its spacing (m/rho)^(1/D) [0]
+            quenchTime  10;     // the last this many seconds of the time
+                                // with the damping quenchDamping [0]
+            quenchDamping 0.05; // tau [s] of the quench [0.05]
         }
     \endverbatim
+
+    The weak damping (tau = time/10) lets the damped dynamics leave the
+    lattice's saddle and cross the cloud, but over a bed with a shoreline
+    (the Okushiri still lake) the total power hardly ever turns negative
+    (1 stop in 7500 steps), so the stops do nothing, and the slow local
+    modes of the shallow water (omega ~ sqrt(g d)/h, a few rad/s in 1 cm of
+    water at h 0.05 m) ring on: after 100 s the largest residual |a| h/c
+    was 5e-3 of the largest wave speed.  A quench, the last quenchTime
+    seconds damped with tau = quenchDamping, takes out most of what is left:
+    measured on that lake (dx 0.04, 100 s), the last 5 s at tau 0.05 s left
+    |a| h/c 2.5e-3 and the deep water of the run still to 1.7-4.4e-4
+    sqrt(g d) over 5 s (without the quench 5.8e-4 to 2.0e-3); the last 10 s
+    at tau 0.2 s left 3.9e-3.
 
     A regular lattice is an equilibrium (every force cancels by symmetry)
     but, of this Hamiltonian, a saddle and not a minimum of the energy: on a
@@ -73,6 +89,8 @@ class sphRelaxation
         const scalar damping_;
         const scalar maxCo_;
         const scalar jitter_;
+        const scalar quenchTime_;
+        const scalar quenchDamping_;
 
 
 public:
