@@ -681,6 +681,12 @@ badRun "sphSetParticlesDict: lattice hexagonal in 1-D" sphSetParticles sphSetPar
 newMistake "$b1e"; rmEntry "$setd" lattice; setEntry "$setd" lattise square
 badRun "sphSetParticlesDict: lattise (misspelt)" sphSetParticles sphSetParticlesDict lattise
 
+newMistake "$b1e"; setEntry "$setd" relaxation "{ time 1; quenchTime 2; }"
+badRun "sphSetParticlesDict: relaxation quenchTime 2 beyond its time 1" sphSetParticles sphSetParticlesDict quenchTime
+
+newMistake "$b1e"; setEntry "$setd" relaxation "{ time 1; quenchTime 0.5; quenchDamping 0; }"
+badRun "sphSetParticlesDict: relaxation quenchDamping 0" sphSetParticles sphSetParticlesDict quenchDamping
+
 newMistake "$b1e"; setEntry "$setd" massFrom volume
 badRun "sphSetParticlesDict: massFrom volume (unknown)" sphSetParticles sphSetParticlesDict massFrom
 
