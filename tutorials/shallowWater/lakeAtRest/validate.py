@@ -96,6 +96,9 @@ def plot(res, base):
             continue
         ax[0].semilogy(r["times"], r["speed"], label=name)
         ax[1].semilogy(r["times"], r["eta"], label=name)
+        if "speedInterior" in r:
+            ax[0].semilogy(r["times"], r["speedInterior"], "--", label=name + " (depth > %g m)" % SHORE)
+            ax[1].semilogy(r["times"], r["etaInterior"], "--", label=name + " (depth > %g m)" % SHORE)
     ax[0].set_ylabel("max |u| / sqrt(g d_max)")
     ax[1].set_ylabel("max |eta - eta0| / d_max")
     for a in ax:
