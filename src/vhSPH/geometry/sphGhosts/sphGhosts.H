@@ -51,6 +51,11 @@ struct sphGhosts
     labelList parent;
     tensorField jacobian;
 
+    //- The mirror that made each ghost (sphWalls::moveGhosts): the index
+    //- of the wall among the mirror walls, or their number plus the index
+    //- of the corner's pair of walls
+    labelList mirror;
+
     //- Ghosts of each particle: [offsets[i], offsets[i+1])
     labelList offsets;
 
@@ -71,6 +76,7 @@ struct sphGhosts
         position.clear();
         parent.clear();
         jacobian.clear();
+        mirror.clear();
         offsets.setSize(n + 1);
         offsets = 0;
     }

@@ -104,6 +104,10 @@ Foam::sphModel::sphModel
     (
         sphDict::getInRangeOrDefault(dict, "neighbourMargin", 0.02, 0, 1)
     ),
+    neighbourSkin_
+    (
+        sphDict::getInRangeOrDefault(dict, "neighbourSkin", 0.2, 0, 1)
+    ),
     g_(g),
     bodyForce_(inPlane(g)),
     gBed_(mag(g)),
@@ -119,6 +123,8 @@ Foam::sphModel::sphModel
     ghosts_(),
     contacts_(),
     searchRadius_(),
+    listReuse_(),
+    ghostIds_(),
     dissipated_(0),
     dissipationRate_(0),
     frictionWork_(0),
@@ -140,6 +146,7 @@ Foam::sphModel::sphModel
         {
             "cloudName", "nDimensions", "kernel", "wallCorrection",
             "smoothingLength", "hRatio", "density", "neighbourMargin",
+            "neighbourSkin",
             "equationOfState", "dissipation", "periodic", "checks",
             "wallBarrier", "reorderInterval", "meshFields", "bed",
             "openBoundaries", "friction"
@@ -428,6 +435,10 @@ void Foam::sphModel::writeTimes(Ostream& os, const scalar output) const
         << "; particle-steps/s " << pt.particleSteps/max(total, VSMALL)
         << "; Newton-Raphson corrections per particle-step "
         << scalar(pt.iterations)/max(pt.particleSteps, label(1))
+        << nl
+        << "Neighbour lists built " << pt.listBuilds << " times in "
+        << pt.listUpdates << " updates (the others filtered from kept"
+        << " lists, neighbourSkin " << neighbourSkin_ << ")"
         << nl << endl;
 }
 

@@ -50,6 +50,9 @@ Description
             minH            0.02;        // h floor in m, every particle [none]
         }
         neighbourMargin  0.02;           // list radius 2h(1 + margin) [0.02]
+        neighbourSkin    0.2;            // lists kept over steps: built with
+                                         // radius 2h(1 + margin)(1 + skin)
+                                         // [0.2]; 0: built every step
         wallBarrier      0.25;           // contact barrier reach / h [0.25]; 0: none
         reorderInterval  10;             // Morton re-sort every N steps [10]
         equationOfState  { type shallowWater; rhoW 1000; }
@@ -78,6 +81,7 @@ SourceFiles
 #include "sphBed.H"
 #include "sphFriction.H"
 #include "sphWalls.H"
+#include "listReuse.H"
 #include "contactBarrier.H"
 #include "neighbourSearch.H"
 #include "sphPartition.H"
@@ -133,6 +137,8 @@ public:
         label iterations = 0;       //- Newton-Raphson corrections, summed
         label particleSteps = 0;
         label migrated = 0;         //- Particles moved between ranks
+        label listBuilds = 0;       //- Lists built (not filtered from kept)
+        label listUpdates = 0;      //- Lists built or filtered
 
         void reset() { *this = phaseTimes(); }
     };
@@ -199,6 +205,10 @@ private:
         //- Relative margin of the list radius over 2h
         scalar neighbourMargin_;
 
+        //- Relative skin of kept lists over the list radius (0: the lists
+        //- are built every step)
+        scalar neighbourSkin_;
+
         //- Gravity (constant/g) and its part in the directions of motion
         vector g_;
         vector bodyForce_;
@@ -233,6 +243,11 @@ private:
         sphGhosts ghosts_;
         wallContacts contacts_;
         scalarField searchRadius_;
+
+        //- Kept lists (neighbourSkin > 0): whether they still hold every
+        //- pair; the ghosts' ids (of the search)
+        listReuse listReuse_;
+        DynamicList<label> ghostIds_;
 
         //- Energy dissipated so far, and the last dissipation rate
         scalar dissipated_;
@@ -303,6 +318,12 @@ private:
             //- Lists for the current positions and smoothing lengths (in
             //- parallel, with the halo of the other ranks' particles)
             void buildLists();
+
+            //- The points of the search (particles, then ghosts), their
+            //- radii (a ghost its parent's) and ids
+            tmp<vectorField> searchPositions() const;
+            tmp<scalarField> searchRadii(const scalarField& radius) const;
+            labelList searchIds() const;
 
             //- Solve the density (rebuilding lists while h outgrows them),
             //- then the equation of state

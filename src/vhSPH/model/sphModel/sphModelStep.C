@@ -16,6 +16,7 @@ Description
 #include "PstreamReduceOps.H"
 #include "SubField.H"
 #include "ListListOps.H"
+#include <cstring>
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -408,10 +409,47 @@ void Foam::sphModel::buildLists()
     label idBase = 0;
     for (label i = 0; i < nL; ++i) idBase = max(idBase, cloud_.id[i] + 1);
     reduce(idBase, maxOp<label>());
-    DynamicList<label> ghostIds;
+
+    ++times_.listUpdates;
+
+    // Kept lists (in serial, with a key box: the tree order is then that
+    // of the positions alone): filtered when they still cover every pair
+    if (neighbourSkin_ > 0 && !parallel_ && domain_.valid())
+    {
+        if (search_.kept() && listReuse_.sameParticles(cloud_.id))
+        {
+            walls_.moveGhosts(cloud_.position, ghosts_);
+            const vectorField points(searchPositions());
+            const scalarField radius(searchRadii(searchRadius_));
+            if (listReuse_.covers(points, radius, cloud_.id))
+            {
+                search_.filter(points, radius, searchIds());
+                return;
+            }
+        }
+
+        // Built with the skin: the ghosts of the particles within the
+        // larger reach, and the lists, kept
+        ++times_.listBuilds;
+        const scalarField buildRadius((1 + neighbourSkin_)*searchRadius_);
+        walls_.buildGhosts
+        (
+            cloud_.position, buildRadius, cloud_.id, ghosts_, ghostIds_, idBase
+        );
+        const vectorField points(searchPositions());
+        const scalarField listRadius(searchRadii(buildRadius));
+        const labelList ids(searchIds());
+        listReuse_.reset(points, listRadius, cloud_.id);
+        search_.build(points, listRadius, ids);
+        search_.keep(points, searchRadii(searchRadius_), ids);
+        return;
+    }
+    listReuse_.clear();
+
+    ++times_.listBuilds;
     walls_.buildGhosts
     (
-        cloud_.position, searchRadius_, cloud_.id, ghosts_, ghostIds, idBase
+        cloud_.position, searchRadius_, cloud_.id, ghosts_, ghostIds_, idBase
     );
     if (ghosts_.empty())
     {
@@ -419,24 +457,64 @@ void Foam::sphModel::buildLists()
     }
     else
     {
-        const label ng = ghosts_.size();
-        vectorField points(n + ng);
-        scalarField radius(n + ng);
-        labelList ids(n + ng);
-        for (label i = 0; i < n; ++i)
-        {
-            points[i] = cloud_.position[i];
-            radius[i] = searchRadius_[i];
-            ids[i] = cloud_.id[i];
-        }
-        for (label g = 0; g < ng; ++g)
-        {
-            points[n + g] = ghosts_.position[g];
-            radius[n + g] = searchRadius_[ghosts_.parent[g]];
-            ids[n + g] = ghostIds[g];
-        }
-        search_.build(points, radius, ids);
+        search_.build(searchPositions(), searchRadii(searchRadius_), searchIds());
     }
+}
+
+
+Foam::tmp<Foam::vectorField> Foam::sphModel::searchPositions() const
+{
+    const label n = cloud_.size();
+    const label ng = ghosts_.size();
+    tmp<vectorField> tpoints(new vectorField(n + ng));
+    vectorField& points = tpoints.ref();
+    for (label i = 0; i < n; ++i)
+    {
+        points[i] = cloud_.position[i];
+    }
+    for (label g = 0; g < ng; ++g)
+    {
+        points[n + g] = ghosts_.position[g];
+    }
+    return tpoints;
+}
+
+
+Foam::tmp<Foam::scalarField> Foam::sphModel::searchRadii
+(
+    const scalarField& radius
+) const
+{
+    const label n = cloud_.size();
+    const label ng = ghosts_.size();
+    tmp<scalarField> tr(new scalarField(n + ng));
+    scalarField& r = tr.ref();
+    for (label i = 0; i < n; ++i)
+    {
+        r[i] = radius[i];
+    }
+    for (label g = 0; g < ng; ++g)
+    {
+        r[n + g] = radius[ghosts_.parent[g]];
+    }
+    return tr;
+}
+
+
+Foam::labelList Foam::sphModel::searchIds() const
+{
+    const label n = cloud_.size();
+    const label ng = ghosts_.size();
+    labelList ids(n + ng);
+    for (label i = 0; i < n; ++i)
+    {
+        ids[i] = cloud_.id[i];
+    }
+    for (label g = 0; g < ng; ++g)
+    {
+        ids[n + g] = ghostIds_[g];
+    }
+    return ids;
 }
 
 

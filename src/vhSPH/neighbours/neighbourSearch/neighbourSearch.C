@@ -76,7 +76,9 @@ Foam::neighbourSearch::neighbourSearch
     root_(0),
     leaves_(),
     chunks_(),
-    nPairs_(0)
+    nPairs_(0),
+    kept_(false),
+    keys_()
 {
     // Periodic shifts: each periodic direction by 0, +L, -L
     List<vector> shifts(1, Zero);
@@ -322,6 +324,7 @@ void Foam::neighbourSearch::build
     nodes_.clear();
     leaves_.clear();
     nPairs_ = 0;
+    kept_ = false;
 
     if (n == 0)
     {
@@ -596,6 +599,159 @@ void Foam::neighbourSearch::build
 }
 
 
+void Foam::neighbourSearch::keep
+(
+    const vectorField& x,
+    const scalarField& radius,
+    const labelUList& ids
+)
+{
+    if (!keyBox_.valid())
+    {
+        FatalErrorInFunction
+            << "Kept lists need a key box (setKeyBox): the order of a"
+            << " fresh build would depend on the points" << exit(FatalError);
+    }
+    forAll(chunks_, c)
+    {
+        chunk& ch = chunks_[c];
+        ch.kept.transfer(ch.neighbours);
+        ch.keptOffsets.transfer(ch.offsets);
+        ch.offsets.setSize(ch.keptOffsets.size());
+    }
+    kept_ = true;
+    filter(x, radius, ids);
+}
+
+
+void Foam::neighbourSearch::filter
+(
+    const vectorField& x,
+    const scalarField& radius,
+    const labelUList& ids
+)
+{
+    const label n = x.size();
+    if (!kept_ || n != order_.size())
+    {
+        FatalErrorInFunction
+            << "No kept lists for " << n << " points" << exit(FatalError);
+    }
+
+    // The keys of the tree's order, as mortonOrder makes them
+    const point keyLo = keyBox_.min();
+    const vector keySpan = max(keyBox_.max() - keyLo, vector::uniform(VSMALL));
+    keys_.setSize(n);
+    {
+        uint64_t* __restrict__ key = keys_.data();
+        const label dim = dim_;
+        #pragma omp parallel for schedule(static)
+        for (label j = 0; j < n; ++j)
+        {
+            key[j] = mortonKey(x[j], keyLo, keySpan, dim);
+        }
+    }
+
+    const label nChunks = chunks_.size();
+    const label dim = dim_;
+    const uint64_t* __restrict__ key = keys_.cdata();
+    const labelList& order = order_;
+
+    #pragma omp parallel for schedule(dynamic, 1)
+    for (label c = 0; c < nChunks; ++c)
+    {
+        chunk& ch = chunks_[c];
+        ch.neighbours.clear();
+        ch.offsets[0] = 0;
+        label* __restrict__ all = ch.kept.data();
+
+        // The order of a fresh build: by image (build() visits them in
+        // turn), then along the tree (Morton key, ties by id: the order of
+        // the leaves and within each)
+        typedef unsigned __int128 rankType;
+        thread_local std::vector<rankType> rank;
+
+        for (label k = ch.begin; k < ch.end; ++k)
+        {
+            const label local = k - ch.begin;
+            const label i = order[k];
+            label* __restrict__ e = all + ch.keptOffsets[local];
+            const label m = ch.keptOffsets[local + 1] - ch.keptOffsets[local];
+            if (label(rank.size()) < m)
+            {
+                rank.resize(2*m);
+            }
+            rankType* __restrict__ s = rank.data();
+            for (label q = 0; q < m; ++q)
+            {
+                const label j = index(e[q]);
+                s[q] =
+                    (rankType(image(e[q])) << 96)
+                  | (rankType(key[j]) << 32)
+                  | rankType(uint32_t(ids[j]) ^ 0x80000000u);
+            }
+            // by insertion, in place: the order of the last filter, which
+            // the particles' small moves change little
+            for (label q = 1; q < m; ++q)
+            {
+                if (s[q] < s[q - 1])
+                {
+                    const rankType t = s[q];
+                    const label te = e[q];
+                    label p = q;
+                    do
+                    {
+                        s[p] = s[p - 1];
+                        e[p] = e[p - 1];
+                        --p;
+                    } while (p > 0 && t < s[p - 1]);
+                    s[p] = t;
+                    e[p] = te;
+                }
+            }
+
+            // Those within max(R_I, R_J), tested as build() tests them
+            const point& xi = x[i];
+            const scalar Ri = radius[i];
+            const label first = ch.neighbours.size();
+            ch.neighbours.setSize(first + m);   // grows geometrically
+            label* __restrict__ kept = ch.neighbours.data() + first;
+            label nKept = 0;
+            for (label q = 0; q < m; ++q)
+            {
+                const label entry = e[q];
+                const label j = index(entry);
+                const label imagei = image(entry);
+                const point p = imagei == 0 ? x[j] : images_[imagei].apply(x[j]);
+                const scalar dx = p.x() - xi.x();
+                scalar r2 = dx*dx;
+                if (dim > 1)
+                {
+                    const scalar dy = p.y() - xi.y();
+                    r2 += dy*dy;
+                }
+                if (dim > 2)
+                {
+                    const scalar dz = p.z() - xi.z();
+                    r2 += dz*dz;
+                }
+                const scalar R = max(Ri, radius[j]);
+                kept[nKept] = entry;
+                nKept += (entry != i && r2 < R*R);
+            }
+            ch.neighbours.setSize(first + nKept);
+            ch.offsets[local + 1] = ch.neighbours.size();
+        }
+    }
+
+    nPairs_ = 0;
+    forAll(chunks_, c)
+    {
+        nPairs_ += chunks_[c].neighbours.size();
+    }
+}
+
+
 size_t Foam::neighbourSearch::byteSize() const
 {
     size_t bytes = order_.size()*sizeof(label) + nodes_.capacity()*sizeof(node)
@@ -603,8 +759,11 @@ size_t Foam::neighbourSearch::byteSize() const
     forAll(chunks_, c)
     {
         bytes += chunks_[c].offsets.size()*sizeof(label)
-            + chunks_[c].neighbours.capacity()*sizeof(label);
+            + chunks_[c].neighbours.capacity()*sizeof(label)
+            + chunks_[c].keptOffsets.size()*sizeof(label)
+            + chunks_[c].kept.capacity()*sizeof(label);
     }
+    bytes += keys_.size()*sizeof(uint64_t);
     return bytes;
 }
 

@@ -48,6 +48,7 @@ SourceFiles
 #include "periodicBox.H"
 #include "imageTransform.H"
 #include "Pair.H"
+#include <cstdint>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -86,6 +87,11 @@ public:
         label end = 0;
         labelList offsets;      //- Size end - begin + 1
         DynamicList<label> neighbours;
+
+        //- Kept lists (keep()): within the larger radius of the build, in
+        //- the order of the last filter()
+        labelList keptOffsets;
+        DynamicList<label> kept;
     };
 
 
@@ -123,6 +129,12 @@ private:
 
         //- Total number of list entries
         label nPairs_;
+
+        //- Whether the chunks hold kept lists (keep())
+        bool kept_;
+
+        //- Sort keys of the points (filter())
+        List<uint64_t> keys_;
 
 
     // Private Member Functions
@@ -173,6 +185,35 @@ public:
             const labelUList& ids,
             const label firstListed = 0
         );
+
+        //- Keep the lists just built (with a radius larger than needed,
+        //- for the lists of later positions: Verlet lists), then filter()
+        //- them.  Needs a key box (setKeyBox) and lists of every point
+        void keep
+        (
+            const vectorField& x,
+            const scalarField& radius,
+            const labelUList& ids
+        );
+
+        //- The lists of build() for positions x and radii (the same points,
+        //- ids and images) from the kept lists, which must hold every pair
+        //- within reach: each pair within max(R_I, R_J), in the tree order
+        //- of x (Morton key, then id), tested as build() tests it.  So the
+        //- lists are bitwise those of a fresh build, whenever they were
+        //- kept
+        void filter
+        (
+            const vectorField& x,
+            const scalarField& radius,
+            const labelUList& ids
+        );
+
+        //- Whether there are kept lists
+        bool kept() const
+        {
+            return kept_;
+        }
 
         //- Make the Morton keys of the tree in this box (the domain), so
         //- that the order of a particle's neighbours depends on them alone,

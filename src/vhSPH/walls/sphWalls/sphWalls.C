@@ -292,6 +292,7 @@ void Foam::sphWalls::buildGhosts
     List<DynamicList<point>> bPos(nBlocks);
     List<DynamicList<label>> bParent(nBlocks), bIds(nBlocks);
     List<DynamicList<tensor>> bJac(nBlocks);
+    List<DynamicList<label>> bMirror(nBlocks);
     #pragma omp parallel for schedule(dynamic, 1)
     for (label b = 0; b < nBlocks; ++b)
     {
@@ -314,6 +315,7 @@ void Foam::sphWalls::buildGhosts
                     bParent[b].append(i);
                     bJac[b].append(J[k]);
                     bIds[b].append(idBase + ids[i]*nW + k);
+                    bMirror[b].append(k);
                 }
             }
 
@@ -348,6 +350,7 @@ void Foam::sphWalls::buildGhosts
                     bParent[b].append(i);
                     bJac[b].append(Jkl & J[k]);
                     bIds[b].append(idBase*(1 + nW) + ids[i]*nPairs + pairk);
+                    bMirror[b].append(nW + pairk);
                 }
             }
         }
@@ -355,8 +358,10 @@ void Foam::sphWalls::buildGhosts
     DynamicList<point> pos;
     DynamicList<label> parent;
     DynamicList<tensor> jac;
+    DynamicList<label> mirror;
     for (label b = 0; b < nBlocks; ++b)
     {
+        mirror.append(bMirror[b]);
         pos.append(bPos[b]);
         parent.append(bParent[b]);
         jac.append(bJac[b]);
@@ -373,6 +378,61 @@ void Foam::sphWalls::buildGhosts
     ghosts.position = pointField(std::move(pos));
     ghosts.parent.transfer(parent);
     ghosts.jacobian = tensorField(std::move(jac));
+    ghosts.mirror.transfer(mirror);
+}
+
+
+void Foam::sphWalls::moveGhosts
+(
+    const vectorField& x,
+    sphGhosts& ghosts
+) const
+{
+    labelList mirrorWalls;
+    forAll(walls_, w)
+    {
+        if (walls_[w].ghostMirror()) mirrorWalls.append(w);
+    }
+    const label nW = mirrorWalls.size();
+
+    // The pair (k, l) of each corner index, as buildGhosts counts them
+    List<Pair<label>> pairs;
+    for (label k = 0; k < nW; ++k)
+    {
+        for (label l = k + 1; l < nW; ++l)
+        {
+            pairs.append(Pair<label>(k, l));
+        }
+    }
+
+    // The same calls as buildGhosts makes, so the same bits
+    const label ng = ghosts.size();
+    #pragma omp parallel for schedule(static)
+    for (label g = 0; g < ng; ++g)
+    {
+        const point& xp = x[ghosts.parent[g]];
+        const label code = ghosts.mirror[g];
+        scalar y;
+        if (code < nW)
+        {
+            walls_[mirrorWalls[code]].mirror
+            (
+                xp, ghosts.position[g], ghosts.jacobian[g], y
+            );
+        }
+        else
+        {
+            const Pair<label>& kl = pairs[code - nW];
+            point gk;
+            tensor Jk, Jkl;
+            walls_[mirrorWalls[kl.first()]].mirror(xp, gk, Jk, y);
+            walls_[mirrorWalls[kl.second()]].mirror
+            (
+                gk, ghosts.position[g], Jkl, y
+            );
+            ghosts.jacobian[g] = Jkl & Jk;
+        }
+    }
 }
 
 

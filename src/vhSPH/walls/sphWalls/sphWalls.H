@@ -180,6 +180,11 @@ public:
             DynamicList<label>& ghostIds,
             const label idBase = -1
         ) const;
+
+        //- The ghosts of buildGhosts (the same parents and mirrors) moved
+        //- with their particles at x: positions and Jacobians, bitwise
+        //- those buildGhosts gives at x (kept neighbour lists)
+        void moveGhosts(const vectorField& x, sphGhosts& ghosts) const;
 };
 
 

@@ -1,0 +1,91 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+\*---------------------------------------------------------------------------*/
+
+#include "listReuse.H"
+#include <cstring>
+
+// Relative allowance for the rounding of the distances
+static constexpr Foam::scalar roundingAllowance = 1e-9;
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::listReuse::listReuse()
+:
+    points_(),
+    radius_(),
+    ids_(),
+    valid_(false)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::listReuse::reset
+(
+    const vectorField& points,
+    const scalarField& buildRadius,
+    const labelUList& ids
+)
+{
+    points_ = points;
+    radius_ = buildRadius;
+    ids_ = ids;
+    valid_ = true;
+}
+
+
+bool Foam::listReuse::sameParticles(const labelUList& ids) const
+{
+    const label nIds = ids_.size();
+    return
+        valid_ && ids.size() == nIds
+     && (!nIds || !std::memcmp(ids_.cdata(), ids.cdata(), nIds*sizeof(label)));
+}
+
+
+bool Foam::listReuse::covers
+(
+    const vectorField& x,
+    const scalarField& radius,
+    const labelUList& ids
+) const
+{
+    const label n = points_.size();
+    if (!sameParticles(ids) || x.size() != n || radius.size() != n)
+    {
+        return false;
+    }
+    // The largest move
+    scalar maxMove2 = 0;
+    #pragma omp parallel for schedule(static) reduction(max:maxMove2)
+    for (label p = 0; p < n; ++p)
+    {
+        maxMove2 = max(maxMove2, magSqr(x[p] - points_[p]));
+    }
+    const scalar maxMove = std::sqrt(maxMove2);
+
+    // R_P + |u_P| + max |u| <= Rb_P at every point
+    label nShort = 0;
+    #pragma omp parallel for schedule(static) reduction(+:nShort)
+    for (label p = 0; p < n; ++p)
+    {
+        const scalar d = mag(x[p] - points_[p]);
+        nShort +=
+            !((radius[p] + d + maxMove)*(1 + roundingAllowance) <= radius_[p]);
+    }
+    return nShort == 0;
+}
+
+
+size_t Foam::listReuse::byteSize() const
+{
+    return points_.size()*sizeof(point) + radius_.size()*sizeof(scalar)
+        + ids_.size()*sizeof(label);
+}
+
+
+// ************************************************************************* //

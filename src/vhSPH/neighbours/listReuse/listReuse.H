@@ -1,0 +1,110 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Class
+    Foam::listReuse
+
+Description
+    When neighbour lists built with larger radii Rb_P (Verlet lists, with a
+    skin) still hold every pair within the radii R_P of later positions.
+
+    A pair (I, J) the lists do not hold was at least max(Rb_I, Rb_J) apart
+    when they were built; with u_P the move of point P since, it is now at
+    least Rb_I - |u_I| - |u_J| apart.  So the lists hold every pair within
+    max(R_I, R_J) when at every point P (particle or mirror ghost: a ghost
+    moves with its particle, mirrored)
+
+        R_P + |u_P| + max_J |u_J| <= Rb_P.
+
+    A ghost a build would make now was made then too: its particle P is
+    within max R of the wall, so was within max R + |u_P| <= max Rb.
+
+    The points must be the same (the particles' ids in the same order, the
+    same ghosts); cover() says no when they are not.
+
+SourceFiles
+    listReuse.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef vhSPH_listReuse_H
+#define vhSPH_listReuse_H
+
+#include "pointField.H"
+#include "scalarField.H"
+#include "labelList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class listReuse Declaration
+\*---------------------------------------------------------------------------*/
+
+class listReuse
+{
+    // Private Data
+
+        //- The points at the build, their build radii, the particles' ids
+        vectorField points_;
+        scalarField radius_;
+        labelList ids_;
+
+        //- Whether there is a build
+        bool valid_;
+
+
+public:
+
+    // Constructors
+
+        listReuse();
+
+
+    // Member Functions
+
+        //- The build: points (particles, then ghosts), their radii Rb and
+        //- the particles' ids
+        void reset
+        (
+            const vectorField& points,
+            const scalarField& buildRadius,
+            const labelUList& ids
+        );
+
+        //- Forget the build
+        void clear()
+        {
+            valid_ = false;
+        }
+
+        //- Whether the particles are those of the build, in its order
+        bool sameParticles(const labelUList& ids) const;
+
+        //- Whether the lists of the build hold every pair within the radii
+        //- R of the same points at x (with the same particle ids)
+        bool covers
+        (
+            const vectorField& x,
+            const scalarField& radius,
+            const labelUList& ids
+        ) const;
+
+        //- Memory held [bytes]
+        size_t byteSize() const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
