@@ -331,6 +331,12 @@ badRun "sphProperties: density 1e-12 (not a dictionary)" vhSPHFoam sphProperties
 newMistake "$b1"; setEntry "$props" neighbourMargin 2
 badRun "sphProperties: neighbourMargin 2" vhSPHFoam sphProperties neighbourMargin
 
+newMistake "$b1"; setEntry "$props" neighbourSkin -0.1
+badRun "sphProperties: neighbourSkin -0.1" vhSPHFoam sphProperties neighbourSkin
+
+newMistake "$b1"; setEntry "$props" neighbourSkin yes
+badRun "sphProperties: neighbourSkin yes (not a number)" vhSPHFoam sphProperties neighbourSkin
+
 newMistake "$b1"; setEntry "$props" wallBarrier -0.25
 badRun "sphProperties: wallBarrier -0.25" vhSPHFoam sphProperties wallBarrier
 

@@ -319,6 +319,10 @@ private:
             //- parallel, with the halo of the other ranks' particles)
             void buildLists();
 
+            //- Kept lists, ghosts and their build for the particles
+            //- reordered (new particle i is old particle order[i])
+            void renumberLists(const labelUList& order);
+
             //- The points of the search (particles, then ghosts), their
             //- radii (a ghost its parent's) and ids
             tmp<vectorField> searchPositions() const;

@@ -169,8 +169,53 @@ void Foam::sphModel::reorderParticles()
     {
         labelList order;
         mortonOrder(cloud_.position, cloud_.id, dim_, order);
+        const bool keep = search_.kept() && listReuse_.sameParticles(cloud_.id);
         cloud_.reorder(order);
+        if (keep)
+        {
+            renumberLists(order);
+        }
     }
+}
+
+
+void Foam::sphModel::renumberLists(const labelUList& order)
+{
+    // The points of the search: particle i is old particle order[i], the
+    // ghosts follow their particles (in the order of each particle's)
+    const label n = order.size();
+    const label ng = ghosts_.size();
+    labelList newToOld(n + ng), oldToNew(n + ng);
+    sphGhosts ghosts;
+    ghosts.clear(n);
+    ghosts.position.setSize(ng);
+    ghosts.parent.setSize(ng);
+    ghosts.jacobian.setSize(ng);
+    ghosts.mirror.setSize(ng);
+    DynamicList<label> ghostIds(ng);
+    label g = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        const label p = order[i];
+        newToOld[i] = p;
+        oldToNew[p] = i;
+        for (label go = ghosts_.offsets[p]; go < ghosts_.offsets[p + 1]; ++go)
+        {
+            ghosts.position[g] = ghosts_.position[go];
+            ghosts.parent[g] = i;
+            ghosts.jacobian[g] = ghosts_.jacobian[go];
+            ghosts.mirror[g] = ghosts_.mirror[go];
+            ghostIds.append(ghostIds_[go]);
+            newToOld[n + g] = n + go;
+            oldToNew[n + go] = n + g;
+            ++g;
+        }
+        ghosts.offsets[i + 1] = g;
+    }
+    ghosts_ = ghosts;
+    ghostIds_.transfer(ghostIds);
+    listReuse_.renumber(newToOld, cloud_.id);
+    search_.renumber(oldToNew);
 }
 
 

@@ -38,6 +38,23 @@ void Foam::listReuse::reset
 }
 
 
+void Foam::listReuse::renumber
+(
+    const labelUList& newToOld,
+    const labelUList& ids
+)
+{
+    const vectorField points(points_);
+    const scalarField radius(radius_);
+    forAll(newToOld, p)
+    {
+        points_[p] = points[newToOld[p]];
+        radius_[p] = radius[newToOld[p]];
+    }
+    ids_ = ids;
+}
+
+
 bool Foam::listReuse::sameParticles(const labelUList& ids) const
 {
     const label nIds = ids_.size();

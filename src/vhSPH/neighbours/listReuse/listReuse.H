@@ -76,6 +76,10 @@ public:
             const labelUList& ids
         );
 
+        //- The points of the build renumbered: new point p is old point
+        //- newToOld[p]; ids the particles' ids in the new order
+        void renumber(const labelUList& newToOld, const labelUList& ids);
+
         //- Forget the build
         void clear()
         {

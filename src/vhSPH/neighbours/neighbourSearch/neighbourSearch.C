@@ -752,6 +752,27 @@ void Foam::neighbourSearch::filter
 }
 
 
+void Foam::neighbourSearch::renumber(const labelUList& oldToNew)
+{
+    forAll(order_, k)
+    {
+        order_[k] = oldToNew[order_[k]];
+    }
+    auto renumberEntries = [&](UList<label>& entries)
+    {
+        for (label& e : entries)
+        {
+            e = oldToNew[index(e)] | (image(e) << imageShift);
+        }
+    };
+    forAll(chunks_, c)
+    {
+        renumberEntries(chunks_[c].neighbours);
+        renumberEntries(chunks_[c].kept);
+    }
+}
+
+
 size_t Foam::neighbourSearch::byteSize() const
 {
     size_t bytes = order_.size()*sizeof(label) + nodes_.capacity()*sizeof(node)

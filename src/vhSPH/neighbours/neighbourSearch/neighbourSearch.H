@@ -209,6 +209,10 @@ public:
             const labelUList& ids
         );
 
+        //- The points renumbered (point oldToNew[j] is old point j): the
+        //- tree order and the lists, which stay those of the same points
+        void renumber(const labelUList& oldToNew);
+
         //- Whether there are kept lists
         bool kept() const
         {
