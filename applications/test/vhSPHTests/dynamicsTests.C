@@ -469,6 +469,85 @@ TEST_CASE("results do not depend on the number of threads", "[threads]")
 }
 
 
+TEST_CASE("kept neighbour lists give the results of lists built every step", "[threads][lists]")
+{
+    // Verlet lists (neighbourSkin) are filtered each step to the pairs and
+    // the order of a fresh build, so the results are bitwise those of
+    // lists built every step, with any number of threads; here with a
+    // periodic direction, a symmetry plane, a mirror wall (ghosts) and
+    // the particles re-sorted every 7 steps
+    struct result
+    {
+        sphCloud cloud;
+        label builds;
+        label updates;
+        label ghosts;
+    };
+    auto run = [](const scalar skin, const int threads)
+    {
+        omp_set_num_threads(threads);
+        testModel tm
+        (
+            swProps
+            (
+                2,
+                " periodic { y (0 0.5); } reorderInterval 7; neighbourSkin "
+              + std::to_string(skin)
+              + "; dissipation { type artificialViscosity; alpha 0.1; }"
+            ),
+            "back { type plane; point (0 0 0); normal (1 0 0); }"
+            " front { type plane; point (1.1 0 0); normal (-1 0 0); boundary mirror; }"
+        );
+        fillLattice(tm.cloud(), 2, labelVector(40, 20, 1), 0.025, 1000, 0.1);
+        tm().setDomain(boundBox(point(-0.2, -0.1, -1), point(1.3, 0.6, 1)));
+        tm().initialise();
+        for (label step = 0; step < 80; ++step)
+        {
+            tm().step(tm().stableDeltaT(0.3));
+        }
+        return result
+        {
+            tm.cloud(), tm().times().listBuilds, tm().times().listUpdates,
+            tm().ghosts().size()
+        };
+    };
+    const int maxThreads = omp_get_max_threads();
+    const result fresh = run(0, 1);
+    const result kept = run(0.2, max(2, maxThreads));
+    const result keptOne = run(0.2, 1);
+    omp_set_num_threads(maxThreads);
+    auto differ = [](const sphCloud& a, const sphCloud& b)
+    {
+        label count = 0;
+        forAll(a.position, i)
+        {
+            count +=
+                a.position[i] != b.position[i]
+             || a.velocity[i] != b.velocity[i]
+             || a.density[i] != b.density[i]
+             || a.smoothingLength[i] != b.smoothingLength[i]
+             || a.acceleration[i] != b.acceleration[i];
+        }
+        return count;
+    };
+    WARN
+    (
+        "lists built " << fresh.builds << " times in " << fresh.updates
+     << " updates without a skin, " << kept.builds << " in " << kept.updates
+     << " with skin 0.2; mirror ghosts at the end " << fresh.ghosts << " and "
+     << kept.ghosts << "; particles differing in any bit: "
+     << differ(fresh.cloud, kept.cloud) << " (kept, " << max(2, maxThreads)
+     << " threads), " << differ(fresh.cloud, keptOne.cloud) << " (kept, 1 thread)"
+    );
+    CHECK(fresh.builds == fresh.updates);
+    CHECK(fresh.ghosts > 0);
+    CHECK(kept.builds < kept.updates/2);
+    CHECK(kept.cloud.size() == fresh.cloud.size());
+    CHECK(differ(fresh.cloud, kept.cloud) == 0);
+    CHECK(differ(fresh.cloud, keptOne.cloud) == 0);
+}
+
+
 TEST_CASE("results do not depend on the storage order (the carried fields)", "[registry]")
 {
     // Reordering moves only the fields the registry marks carried; the
