@@ -481,12 +481,13 @@ void Foam::sphModel::buildLists()
         (
             cloud_.position, buildRadius, cloud_.id, ghosts_, ghostIds_, idBase
         );
-        const vectorField points(searchPositions());
-        const scalarField listRadius(searchRadii(buildRadius));
+        listReuse_.clear();
+        vectorField points(searchPositions());
+        scalarField listRadius(searchRadii(buildRadius));
         const labelList ids(searchIds());
-        listReuse_.reset(points, listRadius, cloud_.id);
         search_.build(points, listRadius, ids);
         search_.keep(points, searchRadii(searchRadius_), ids);
+        listReuse_.reset(points, listRadius, cloud_.id);
         return;
     }
     listReuse_.clear();

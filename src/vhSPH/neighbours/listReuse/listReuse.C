@@ -26,13 +26,13 @@ Foam::listReuse::listReuse()
 
 void Foam::listReuse::reset
 (
-    const vectorField& points,
-    const scalarField& buildRadius,
+    vectorField& points,
+    scalarField& buildRadius,
     const labelUList& ids
 )
 {
-    points_ = points;
-    radius_ = buildRadius;
+    points_.transfer(points);
+    radius_.transfer(buildRadius);
     ids_ = ids;
     valid_ = true;
 }

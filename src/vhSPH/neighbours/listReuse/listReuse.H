@@ -68,11 +68,11 @@ public:
     // Member Functions
 
         //- The build: points (particles, then ghosts), their radii Rb and
-        //- the particles' ids
+        //- the particles' ids (the points and radii transferred)
         void reset
         (
-            const vectorField& points,
-            const scalarField& buildRadius,
+            vectorField& points,
+            scalarField& buildRadius,
             const labelUList& ids
         );
 
@@ -83,6 +83,9 @@ public:
         //- Forget the build
         void clear()
         {
+            points_.clear();
+            radius_.clear();
+            ids_.clear();
             valid_ = false;
         }
 

@@ -325,6 +325,13 @@ void Foam::neighbourSearch::build
     leaves_.clear();
     nPairs_ = 0;
     kept_ = false;
+    keys_.clear();
+    forAll(chunks_, c)
+    {
+        // the kept lists freed before the new ones grow
+        chunks_[c].kept.clearStorage();
+        chunks_[c].keptOffsets.clear();
+    }
 
     if (n == 0)
     {
@@ -616,6 +623,7 @@ void Foam::neighbourSearch::keep
     {
         chunk& ch = chunks_[c];
         ch.kept.transfer(ch.neighbours);
+        ch.kept.shrink();       // kept as they are, with no room to grow
         ch.keptOffsets.transfer(ch.offsets);
         ch.offsets.setSize(ch.keptOffsets.size());
     }
@@ -661,9 +669,13 @@ void Foam::neighbourSearch::filter
     for (label c = 0; c < nChunks; ++c)
     {
         chunk& ch = chunks_[c];
-        ch.neighbours.clear();
         ch.offsets[0] = 0;
         label* __restrict__ all = ch.kept.data();
+
+        // Filtered into a buffer, then copied to lists with 5% room to
+        // grow (lists that grew by doubling held up to twice their size)
+        thread_local DynamicList<label> filtered;
+        filtered.clear();
 
         // The order of a fresh build: by image (build() visits them in
         // turn), then along the tree (Morton key, ties by id: the order of
@@ -713,9 +725,9 @@ void Foam::neighbourSearch::filter
             // Those within max(R_I, R_J), tested as build() tests them
             const point& xi = x[i];
             const scalar Ri = radius[i];
-            const label first = ch.neighbours.size();
-            ch.neighbours.setSize(first + m);   // grows geometrically
-            label* __restrict__ kept = ch.neighbours.data() + first;
+            const label first = filtered.size();
+            filtered.setSize(first + m);
+            label* __restrict__ kept = filtered.data() + first;
             label nKept = 0;
             for (label q = 0; q < m; ++q)
             {
@@ -739,9 +751,17 @@ void Foam::neighbourSearch::filter
                 kept[nKept] = entry;
                 nKept += (entry != i && r2 < R*R);
             }
-            ch.neighbours.setSize(first + nKept);
-            ch.offsets[local + 1] = ch.neighbours.size();
+            filtered.setSize(first + nKept);
+            ch.offsets[local + 1] = filtered.size();
         }
+
+        const label size = filtered.size();
+        if (ch.neighbours.capacity() < size || ch.neighbours.capacity() > 1.1*size + 16)
+        {
+            ch.neighbours.clearStorage();
+            ch.neighbours.setCapacity(1.05*size + 16);
+        }
+        ch.neighbours = filtered;
     }
 
     nPairs_ = 0;
