@@ -356,6 +356,7 @@ Foam::scalar Foam::sphModel::bytesPerParticle() const
     const size_t bytes =
         sphCloud::bytesPerParticle()*cloud_.size()
       + search_.byteSize()
+      + listReuse_.byteSize()
       + searchRadius_.size()*sizeof(scalar)
       + contacts_.offsets.size()*sizeof(label)
       + contacts_.distance.capacity()*(sizeof(scalar) + sizeof(vector) + sizeof(label));

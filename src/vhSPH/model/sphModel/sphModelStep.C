@@ -16,7 +16,6 @@ Description
 #include "PstreamReduceOps.H"
 #include "SubField.H"
 #include "ListListOps.H"
-#include <cstring>
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
