@@ -407,6 +407,12 @@ public:
             const sphGhosts& ghosts() const { return ghosts_; }
             bool variableH() const { return densityControls_.variableH; }
             scalar hRatio() const { return hRatio_; }
+            //- The relative skin of the lists kept over steps; 0 where they
+            //- are built every step (always in parallel)
+            scalar keptListSkin() const
+            {
+                return parallel_ ? 0 : neighbourSkin_;
+            }
             const vector& bodyForce() const { return bodyForce_; }
             const stepStatistics& statistics() const { return stats_; }
             phaseTimes& times() { return times_; }
