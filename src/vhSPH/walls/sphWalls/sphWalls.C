@@ -250,6 +250,20 @@ Foam::List<Foam::Pair<Foam::vector>> Foam::sphWalls::mirrors() const
 }
 
 
+Foam::labelList Foam::sphWalls::ghostMirrorWalls() const
+{
+    DynamicList<label> result;
+    forAll(walls_, w)
+    {
+        if (walls_[w].ghostMirror())
+        {
+            result.append(w);
+        }
+    }
+    return labelList(std::move(result));
+}
+
+
 void Foam::sphWalls::buildGhosts
 (
     const vectorField& x,
@@ -264,11 +278,7 @@ void Foam::sphWalls::buildGhosts
     ghosts.clear(n);
     ghostIds.clear();
 
-    labelList mirrorWalls;
-    forAll(walls_, w)
-    {
-        if (walls_[w].ghostMirror()) mirrorWalls.append(w);
-    }
+    const labelList mirrorWalls(ghostMirrorWalls());
     if (mirrorWalls.empty())
     {
         return;
@@ -388,11 +398,7 @@ void Foam::sphWalls::moveGhosts
     sphGhosts& ghosts
 ) const
 {
-    labelList mirrorWalls;
-    forAll(walls_, w)
-    {
-        if (walls_[w].ghostMirror()) mirrorWalls.append(w);
-    }
+    const labelList mirrorWalls(ghostMirrorWalls());
     const label nW = mirrorWalls.size();
 
     // The pair (k, l) of each corner index, as buildGhosts counts them

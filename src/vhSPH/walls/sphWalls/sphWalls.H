@@ -66,6 +66,11 @@ class sphWalls
             const label dim
         ) const;
 
+        //- The indices of the walls whose mirror is made by explicit ghost
+        //- particles (circles), in wall order: the numbering of the ghosts'
+        //- mirrors (buildGhosts, moveGhosts)
+        labelList ghostMirrorWalls() const;
+
 
 public:
 
