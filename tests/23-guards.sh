@@ -98,6 +98,53 @@ setEntry "$c/constant/sphProperties" checks "{ unstableDeltaT warn; }"
 setU "$c" 50 "(2000 0 0)"
 expectFault "$c" "particle outside the mesh" "Particle 50 at \(.*left the background mesh"
 
+# 3b. The state before a fault is each particle's own, however the step
+# stored the particles: re-sorted at every step (reorderInterval 1), the
+# fast particle that passed all others in the first step moves to the end
+# at the start of the second, which it leaves the mesh in.  Written by id,
+# the state at t = 0.001 is that of the run that never re-sorts (before
+# 2026-12-22 the positions went to the particles by place: 50 of them got
+# their neighbour's)
+for ri in 0 1
+do
+    c=$(copyOf outsideOrder$ri)
+    setEntry "$c/system/controlDict" adjustTimeStep no
+    setEntry "$c/system/controlDict" deltaT 0.001
+    setEntry "$c/constant/sphProperties" checks "{ unstableDeltaT warn; }"
+    setEntry "$c/constant/sphProperties" reorderInterval $ri
+    setU "$c" 50 "(6000 0 0)"
+    (cd "$c" && timeout 60 vhSPHFoam > log.vhSPHFoam 2>&1)
+done
+figs=$(/usr/bin/python3 - "$runDir/outsideOrder0" "$runDir/outsideOrder1" "$VHSPH_TOP" <<'PY'
+import sys, os
+import numpy as np
+sys.path.insert(0, sys.argv[3] + "/tutorials/shallowWater/scripts")
+import vhsphcase
+out = []
+for path in sys.argv[1:3]:
+    case = vhsphcase.Case(path)
+    t = [d for d in case.times() if d != "0"]
+    if not t or "Wrote the state before the fault at time " + t[-1] not in open(os.path.join(path, "log.vhSPHFoam")).read():
+        print("none"); sys.exit(0)
+    c = case.cloud(t[-1], ["origId", "U"])
+    order = np.argsort(np.asarray(c["origId"]))
+    out.append((t[-1], np.asarray(c["positions"])[order], np.asarray(c["U"]).reshape(-1, 3)[order]))
+(t0, x0, u0), (t1, x1, u1) = out
+if t0 != t1 or x0.shape != x1.shape:
+    print("times %s %s, particles %d %d" % (t0, t1, len(x0), len(x1))); sys.exit(0)
+nx = int((np.abs(x0 - x1).max(axis=1) > 0).sum())
+nu = int((np.abs(u0 - u1).max(axis=1) > 0).sum())
+print(t0, len(x0), nx, nu)
+PY
+)
+read -r tf nf nx nu <<< "$figs"
+if [ "$nx" = 0 ] && [ "$nu" = 0 ] && grep -q "left the background mesh" "$runDir/outsideOrder1/log.vhSPHFoam"
+then
+    pass "state before a fault by particle: re-sorted every step or never, the $nf particles written at t = $tf have the same positions and velocities (0 differ)"
+else
+    fail "state before a fault by particle: $figs (time, particles, positions and velocities that differ between reorderInterval 0 and 1)"
+fi
+
 # 4. A time step that collapses (a particle a million times faster)
 c=$(copyOf dtCollapse)
 setU "$c" 50 "(1e9 0 0)"

@@ -6,7 +6,8 @@ directories, or a reconstructed case), particle by particle by origId.
 
 Prints one line of figures:
     n_serial n_parallel duplicates missing max|dx|/L max|dU|/Umax max|drho|/rho mass_rel
-with L the diagonal of the serial cloud's bounding box.
+with L the diagonal of the serial cloud's bounding box and mass_rel the
+relative difference of the total masses (each summed in the order of the ids).
 """
 import os
 import sys
@@ -54,7 +55,9 @@ def main():
     umax = max(np.abs(a["U"]).max(), 1e-300)
     du = np.abs(a["U"][ka] - b["U"][kb]).max() / umax
     drho = (np.abs(a["rho"][ka] - b["rho"][kb]) / a["rho"][ka]).max()
-    mass = abs(b["mass"].sum() / a["mass"].sum() - 1)
+    # the totals summed in the order of the ids (the files' order is the
+    # ranks', which the parallel run's moves between them set)
+    mass = abs(b["mass"][ib].sum() / a["mass"][ia].sum() - 1)
     print("%d %d %d %d %.3e %.3e %.3e %.3e" % (len(ida), len(idb), dup, missing, dx, du, drho, mass))
 
 

@@ -9,6 +9,8 @@
 #include "sigFpe.H"
 #include "PstreamBuffers.H"
 #include "PstreamReduceOps.H"
+#include "Map.H"
+#include "Pair.H"
 #include <chrono>
 #include <cstdio>
 
@@ -378,8 +380,48 @@ void Foam::sphCase::writeLastGoodState()
     // The positions and velocities before the step, with the densities and
     // forces solved for them
     sphCloud& cloud = model_->cloud();
-    cloud.position = lastGood_.position;
-    cloud.velocity = lastGood_.velocity;
+    cloud.clearHalo();
+    const bool sameOrder =
+        returnReduce(cloud.id == lastGood_.id, andOp<bool>());
+    if (sameOrder)
+    {
+        cloud.position = lastGood_.position;
+        cloud.velocity = lastGood_.velocity;
+    }
+    else
+    {
+        // The step stored the particles in another order or moved them
+        // between the ranks: each takes its own state, by id
+        List<labelList> ids(Pstream::nProcs());
+        List<vectorField> xs(Pstream::nProcs()), vs(Pstream::nProcs());
+        ids[Pstream::myProcNo()] = lastGood_.id;
+        xs[Pstream::myProcNo()] = lastGood_.position;
+        vs[Pstream::myProcNo()] = lastGood_.velocity;
+        Pstream::gatherList(ids);
+        Pstream::gatherList(xs);
+        Pstream::gatherList(vs);
+        Pstream::scatterList(ids);
+        Pstream::scatterList(xs);
+        Pstream::scatterList(vs);
+        Map<Pair<label>> where(2*cloud.size() + 1);
+        forAll(ids, r)
+        {
+            forAll(ids[r], k)
+            {
+                where.set(ids[r][k], Pair<label>(r, k));
+            }
+        }
+        forAll(cloud.id, i)
+        {
+            const auto iter = where.cfind(cloud.id[i]);
+            if (iter.found())
+            {
+                const Pair<label>& rk = *iter;
+                cloud.position[i] = xs[rk.first()][rk.second()];
+                cloud.velocity[i] = vs[rk.first()][rk.second()];
+            }
+        }
+    }
     forAll(cloud.density, i)
     {
         if (!(cloud.density[i] > 0) || !std::isfinite(cloud.density[i]))
@@ -475,6 +517,7 @@ void Foam::sphCase::evolve()
         const sphCloud& cloud = model_->cloud();
         lastGood_.position = cloud.position;
         lastGood_.velocity = cloud.velocity;
+        lastGood_.id = cloud.id;
         lastGood_.time = runTime_.value() - runTime_.deltaTValue();
         lastGood_.timeIndex = runTime_.timeIndex() - 1;
         lastGood_.deltaT = timeControls_.lastDeltaT();

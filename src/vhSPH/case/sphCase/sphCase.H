@@ -80,11 +80,14 @@ class sphCase
         //- Energy at the start (for the budget in the log)
         scalar initialEnergy_;
 
-        //- The positions and velocities before the step; a fatal fault
-        //- writes that state (its densities and forces solved again)
+        //- The positions and velocities before the step, by particle id
+        //- (a step may store the particles in another order, or move them
+        //- to other ranks); a fatal fault writes that state (its densities
+        //- and forces solved again)
         struct lastGoodState
         {
             vectorField position, velocity;
+            labelList id;
             scalar time = 0;
             label timeIndex = 0;
             scalar deltaT = 0;

@@ -249,6 +249,14 @@ private:
         listReuse listReuse_;
         DynamicList<label> ghostIds_;
 
+        //- A parallel run with kept lists: the particles move to their
+        //- ranks (and are stored along the Morton curve) when the lists are
+        //- built, not at every step; whether a move is due, the local
+        //- particles of the build, and the step of the last reorder
+        bool migrationDue_;
+        label keptNLocal_;
+        label lastReorder_;
+
         //- Energy dissipated so far, and the last dissipation rate
         scalar dissipated_;
         scalar dissipationRate_;
@@ -318,6 +326,26 @@ private:
             //- Lists for the current positions and smoothing lengths (in
             //- parallel, with the halo of the other ranks' particles)
             void buildLists();
+
+            //- The particles of the halo: those of the last build, filled
+            //- again (reuse), else found for list radii factor 2h
+            //- (collective)
+            void makeHalo(const scalar factor, const bool reuse);
+
+            //- The search radii 2h(1 + margin) of the particles and the
+            //- halo, the periodic lengths checked against them
+            void setSearchRadii(const scalar factor);
+
+            //- Wall contacts of the local particles, for the search radii
+            void findContacts();
+
+            //- Whether the kept lists can be used again: the same local
+            //- particles on every rank (collective)
+            bool keptLocalParticles() const;
+
+            //- Move the particles to the ranks whose regions hold them,
+            //- every one checked to be on exactly one rank (collective)
+            void migrateParticles();
 
             //- Kept lists, ghosts and their build for the particles
             //- reordered (new particle i is old particle order[i])
@@ -408,10 +436,10 @@ public:
             bool variableH() const { return densityControls_.variableH; }
             scalar hRatio() const { return hRatio_; }
             //- The relative skin of the lists kept over steps; 0 where they
-            //- are built every step (always in parallel)
+            //- are built every step
             scalar keptListSkin() const
             {
-                return parallel_ ? 0 : neighbourSkin_;
+                return domain_.valid() ? neighbourSkin_ : 0;
             }
             const vector& bodyForce() const { return bodyForce_; }
             const stepStatistics& statistics() const { return stats_; }

@@ -85,11 +85,31 @@ void Foam::sphModel::distribute(const bool rebalance)
         return;
     }
     cloud_.clearHalo();
+    bool balanced = false;
     if (rebalance || sphPartition::imbalance(cloud_.nLocal()) > maxImbalance_)
     {
         partition_.balance(cloud_);
         ++stats_.nRebalanced;
+        balanced = true;
     }
+    // With kept lists, a particle that left its rank's region moves when
+    // the lists are built again (buildLists): any rank's particles may be
+    // anywhere, the halo finds their neighbours.  The same on every rank
+    // (search_.kept() is)
+    if (!balanced && neighbourSkin_ > 0 && domain_.valid() && search_.kept())
+    {
+        migrationDue_ = true;
+        stats_.nMigrated = 0;
+        stats_.imbalance = sphPartition::imbalance(cloud_.nLocal());
+        return;
+    }
+    migrateParticles();
+}
+
+
+void Foam::sphModel::migrateParticles()
+{
+    migrationDue_ = false;
     // Every particle on exactly one rank after the move: the count and the
     // sum of the ids are those before it, else the ids lost or doubled, by
     // name
@@ -164,6 +184,10 @@ void Foam::sphModel::reorderParticles()
     // that neighbours are near in memory.  Results do not depend on it: the
     // tree and the order of every sum over neighbours follow from positions
     // and ids alone.
+    if (parallel_ && neighbourSkin_ > 0 && domain_.valid())
+    {
+        return;     // at the builds of the lists (buildLists)
+    }
     if (reorderInterval_ > 0 && stepIndex_ % reorderInterval_ == 0 && n > 1)
     {
         labelList order;
@@ -388,12 +412,146 @@ void Foam::sphModel::buildLists()
     const scalar factor =
         kernel_->supportRadius()
        *(densityControls_.variableH ? 1 + neighbourMargin_ : 1);
+    ++times_.listUpdates;
 
-    // The particles of other ranks within reach: the halo, after the
-    // local particles
+    // Lists kept over steps (with a key box: the tree order is then that
+    // of the positions alone), filtered while they still hold every pair
+    // on every rank.  In parallel, the halo (the particles of other ranks
+    // within reach, after the local ones) is then that of the build
+    const bool keep = neighbourSkin_ > 0 && domain_.valid();
+    bool radiiSet = false;
+    if (keep && search_.kept() && (!parallel_ || keptLocalParticles()))
+    {
+        if (parallel_)
+        {
+            makeHalo(factor, true);
+        }
+        setSearchRadii(factor);
+        findContacts();
+        radiiSet = true;
+        if (returnReduce(listReuse_.sameParticles(cloud_.id), andOp<bool>()))
+        {
+            walls_.moveGhosts(cloud_.position, ghosts_);
+            const vectorField points(searchPositions());
+            const scalarField radius(searchRadii(searchRadius_));
+            if (listReuse_.covers(points, radius, cloud_.id))
+            {
+                search_.filter(points, radius, searchIds());
+                return;
+            }
+        }
+    }
+
+    // Built: in parallel first the particles to their ranks (with kept
+    // lists they move only now), now and then stored along the Morton
+    // curve (memory locality only: the lists' order follows from positions
+    // and ids alone), and the halo for the lists' radius
+    ++times_.listBuilds;
+    listReuse_.clear();
     if (parallel_)
     {
         cloud_.clearHalo();
+        // the particle a warning of this step names, by its id
+        const label reflectedId =
+            stats_.reflected.particle >= 0
+          ? cloud_.id[stats_.reflected.particle] : -1;
+        if (migrationDue_)
+        {
+            migrateParticles();
+        }
+        if
+        (
+            keep && reorderInterval_ > 0 && cloud_.nLocal() > 1
+         && stepIndex_ - lastReorder_ >= reorderInterval_
+        )
+        {
+            labelList order;
+            mortonOrder(cloud_.position, cloud_.id, dim_, order);
+            cloud_.reorder(order);
+            lastReorder_ = stepIndex_;
+        }
+        if (reflectedId >= 0)
+        {
+            // (-1 when it moved to another rank: the warning then names
+            // none)
+            stats_.reflected.particle = -1;
+            for (label i = 0; i < cloud_.nLocal(); ++i)
+            {
+                if (cloud_.id[i] == reflectedId)
+                {
+                    stats_.reflected.particle = i;
+                }
+            }
+        }
+        makeHalo(factor*(keep ? 1 + neighbourSkin_ : 1), false);
+        radiiSet = false;
+    }
+    if (!radiiSet)
+    {
+        setSearchRadii(factor);
+        findContacts();
+    }
+
+    // Mirror ghosts of every particle: the search runs over the particles
+    // (and the halo) and their ghosts, whose ids follow the largest id of
+    // all ranks
+    const label nL = cloud_.nLocal();
+    label idBase = 0;
+    for (label i = 0; i < nL; ++i) idBase = max(idBase, cloud_.id[i] + 1);
+    reduce(idBase, maxOp<label>());
+
+    if (keep)
+    {
+        // With the skin: the ghosts of the particles within the larger
+        // reach, and the lists, kept
+        const scalarField buildRadius((1 + neighbourSkin_)*searchRadius_);
+        walls_.buildGhosts
+        (
+            cloud_.position, buildRadius, cloud_.id, ghosts_, ghostIds_, idBase
+        );
+        vectorField points(searchPositions());
+        scalarField listRadius(searchRadii(buildRadius));
+        const labelList ids(searchIds());
+        search_.build(points, listRadius, ids);
+        search_.keep(points, searchRadii(searchRadius_), ids);
+        listReuse_.reset(points, listRadius, cloud_.id);
+        keptNLocal_ = nL;
+        return;
+    }
+
+    walls_.buildGhosts
+    (
+        cloud_.position, searchRadius_, cloud_.id, ghosts_, ghostIds_, idBase
+    );
+    if (ghosts_.empty())
+    {
+        search_.build(cloud_.position, searchRadius_, cloud_.id);
+    }
+    else
+    {
+        search_.build(searchPositions(), searchRadii(searchRadius_), searchIds());
+    }
+}
+
+
+void Foam::sphModel::findContacts()
+{
+    const label nL = cloud_.nLocal();
+    walls_.build
+    (
+        SubField<vector>(cloud_.position, nL),
+        SubField<scalar>(searchRadius_, nL),
+        contacts_,
+        SubList<label>(cloud_.wallOf, nL)
+    );
+}
+
+
+void Foam::sphModel::makeHalo(const scalar factor, const bool reuse)
+{
+    cloud_.clearHalo();
+    if (!reuse)
+    {
         const label nL = cloud_.nLocal();
         const SubField<vector> xLocal(cloud_.position, nL);
         const scalarField radius(factor*SubField<scalar>(cloud_.smoothingLength, nL));
@@ -409,9 +567,13 @@ void Foam::sphModel::buildLists()
             xLocal, radius, search_.images(), localGhosts.position,
             localGhosts.parent, dim_
         );
-        halo_.exchange(cloud_, sphCloud::haloSearch, true);
     }
+    halo_.exchange(cloud_, sphCloud::haloSearch, true);
+}
 
+
+void Foam::sphModel::setSearchRadii(const scalar factor)
+{
     const label n = cloud_.size();
     searchRadius_.setSize(n);
     scalar maxRadius = 0;
@@ -436,74 +598,19 @@ void Foam::sphModel::buildLists()
                 << nl << exit(FatalIOError);
         }
     }
+}
 
-    // Wall contacts of the local particles
+
+bool Foam::sphModel::keptLocalParticles() const
+{
     const label nL = cloud_.nLocal();
-    walls_.build
-    (
-        SubField<vector>(cloud_.position, nL),
-        SubField<scalar>(searchRadius_, nL),
-        contacts_,
-        SubList<label>(cloud_.wallOf, nL)
-    );
-
-    // Mirror ghosts of every particle: the search runs over the particles
-    // (and the halo) and their ghosts, whose ids follow the largest id of
-    // all ranks
-    label idBase = 0;
-    for (label i = 0; i < nL; ++i) idBase = max(idBase, cloud_.id[i] + 1);
-    reduce(idBase, maxOp<label>());
-
-    ++times_.listUpdates;
-
-    // Kept lists (in serial, with a key box: the tree order is then that
-    // of the positions alone): filtered when they still cover every pair
-    if (neighbourSkin_ > 0 && !parallel_ && domain_.valid())
+    bool same = nL == keptNLocal_;
+    if (same)
     {
-        if (search_.kept() && listReuse_.sameParticles(cloud_.id))
-        {
-            walls_.moveGhosts(cloud_.position, ghosts_);
-            const vectorField points(searchPositions());
-            const scalarField radius(searchRadii(searchRadius_));
-            if (listReuse_.covers(points, radius, cloud_.id))
-            {
-                search_.filter(points, radius, searchIds());
-                return;
-            }
-        }
-
-        // Built with the skin: the ghosts of the particles within the
-        // larger reach, and the lists, kept
-        ++times_.listBuilds;
-        const scalarField buildRadius((1 + neighbourSkin_)*searchRadius_);
-        walls_.buildGhosts
-        (
-            cloud_.position, buildRadius, cloud_.id, ghosts_, ghostIds_, idBase
-        );
-        listReuse_.clear();
-        vectorField points(searchPositions());
-        scalarField listRadius(searchRadii(buildRadius));
-        const labelList ids(searchIds());
-        search_.build(points, listRadius, ids);
-        search_.keep(points, searchRadii(searchRadius_), ids);
-        listReuse_.reset(points, listRadius, cloud_.id);
-        return;
+        // the ids of the build's local particles come first in its ids
+        same = listReuse_.sameLocalParticles(SubList<label>(cloud_.id, nL));
     }
-    listReuse_.clear();
-
-    ++times_.listBuilds;
-    walls_.buildGhosts
-    (
-        cloud_.position, searchRadius_, cloud_.id, ghosts_, ghostIds_, idBase
-    );
-    if (ghosts_.empty())
-    {
-        search_.build(cloud_.position, searchRadius_, cloud_.id);
-    }
-    else
-    {
-        search_.build(searchPositions(), searchRadii(searchRadius_), searchIds());
-    }
+    return returnReduce(same, andOp<bool>());
 }
 
 

@@ -6,6 +6,7 @@
 
 #include "listReuse.H"
 #include <cstring>
+#include "PstreamReduceOps.H"
 
 // Relative allowance for the rounding of the distances
 static constexpr Foam::scalar roundingAllowance = 1e-9;
@@ -64,6 +65,15 @@ bool Foam::listReuse::sameParticles(const labelUList& ids) const
 }
 
 
+bool Foam::listReuse::sameLocalParticles(const labelUList& ids) const
+{
+    const label nIds = ids.size();
+    return
+        valid_ && nIds <= ids_.size()
+     && (!nIds || !std::memcmp(ids_.cdata(), ids.cdata(), nIds*sizeof(label)));
+}
+
+
 bool Foam::listReuse::covers
 (
     const vectorField& x,
@@ -72,7 +82,9 @@ bool Foam::listReuse::covers
 ) const
 {
     const label n = points_.size();
-    if (!sameParticles(ids) || x.size() != n || radius.size() != n)
+    const bool same =
+        sameParticles(ids) && x.size() == n && radius.size() == n;
+    if (!returnReduce(same, andOp<bool>()))
     {
         return false;
     }
@@ -83,6 +95,9 @@ bool Foam::listReuse::covers
     {
         maxMove2 = max(maxMove2, magSqr(x[p] - points_[p]));
     }
+    // (over the ranks: a particle of another rank, not in this one's halo
+    // at the build, may have come into reach)
+    reduce(maxMove2, maxOp<scalar>());
     const scalar maxMove = std::sqrt(maxMove2);
 
     // R_P + |u_P| + max |u| <= Rb_P at every point
@@ -94,7 +109,7 @@ bool Foam::listReuse::covers
         nShort +=
             !((radius[p] + d + maxMove)*(1 + roundingAllowance) <= radius_[p]);
     }
-    return nShort == 0;
+    return returnReduce(nShort, sumOp<label>()) == 0;
 }
 
 

@@ -92,6 +92,10 @@ public:
         //- Whether the particles are those of the build, in its order
         bool sameParticles(const labelUList& ids) const;
 
+        //- Whether the particles ids are the first of the build's, in its
+        //- order (a rank's local particles, before the halo)
+        bool sameLocalParticles(const labelUList& ids) const;
+
         //- Whether the lists of the build hold every pair within the radii
         //- R of the same points at x (with the same particle ids)
         bool covers
