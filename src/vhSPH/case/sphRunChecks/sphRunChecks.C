@@ -335,7 +335,7 @@ Foam::scalar Foam::sphRunChecks::bytesPerParticle(const sphModel& model)
     // for a fault's write, the reading's and the step's temporaries
     const scalar other = 180;
 
-    // Lists kept over steps (serial, neighbourSkin > 0): the kept pairs,
+    // Lists kept over steps (neighbourSkin > 0): the kept pairs,
     // within (1 + skin) of the radius, and the build's points, radii, ids
     // and moves (96 bytes a particle, measured with the 2-D wet dam of 1e6
     // particles at skin 0.2: the peak 715 bytes a particle against 492

@@ -492,7 +492,8 @@ public:
             //- A parallel run: give every rank about as many particles (when
             //- the largest share is over maxImbalance times the mean, or when
             //- asked), and move the particles to the ranks that compute
-            //- them; nothing in serial (collective)
+            //- them (with kept lists, that waits for their next build unless
+            //- the particles were balanced); nothing in serial (collective)
             void distribute(const bool rebalance);
 
             //- Advance by dt (kick-drift-kick, see above).  False on every
