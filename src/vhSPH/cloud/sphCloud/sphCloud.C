@@ -141,8 +141,10 @@ void Foam::sphCloud::reorder(const labelUList& order)
             if (info.has(carried))
             {
                 auto old(std::move(fld));
-                fld.setSize(order.size());
-                forAll(order, i)
+                const label n = order.size();
+                fld.setSize(n);
+                #pragma omp parallel for schedule(static)
+                for (label i = 0; i < n; ++i)
                 {
                     fld[i] = old[order[i]];
                 }

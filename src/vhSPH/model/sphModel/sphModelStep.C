@@ -577,10 +577,13 @@ void Foam::sphModel::setSearchRadii(const scalar factor)
     const label n = cloud_.size();
     searchRadius_.setSize(n);
     scalar maxRadius = 0;
+    scalar* __restrict__ R = searchRadius_.data();
+    const scalar* __restrict__ h = cloud_.smoothingLength.cdata();
+    #pragma omp parallel for schedule(static) reduction(max:maxRadius)
     for (label i = 0; i < n; ++i)
     {
-        searchRadius_[i] = factor*cloud_.smoothingLength[i];
-        maxRadius = max(maxRadius, searchRadius_[i]);
+        R[i] = factor*h[i];
+        maxRadius = max(maxRadius, R[i]);
     }
     reduce(maxRadius, maxOp<scalar>());
 
@@ -620,10 +623,12 @@ Foam::tmp<Foam::vectorField> Foam::sphModel::searchPositions() const
     const label ng = ghosts_.size();
     tmp<vectorField> tpoints(new vectorField(n + ng));
     vectorField& points = tpoints.ref();
+    #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
         points[i] = cloud_.position[i];
     }
+    #pragma omp parallel for schedule(static)
     for (label g = 0; g < ng; ++g)
     {
         points[n + g] = ghosts_.position[g];
@@ -641,10 +646,12 @@ Foam::tmp<Foam::scalarField> Foam::sphModel::searchRadii
     const label ng = ghosts_.size();
     tmp<scalarField> tr(new scalarField(n + ng));
     scalarField& r = tr.ref();
+    #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
         r[i] = radius[i];
     }
+    #pragma omp parallel for schedule(static)
     for (label g = 0; g < ng; ++g)
     {
         r[n + g] = radius[ghosts_.parent[g]];

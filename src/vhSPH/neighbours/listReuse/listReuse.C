@@ -47,7 +47,9 @@ void Foam::listReuse::renumber
 {
     const vectorField points(points_);
     const scalarField radius(radius_);
-    forAll(newToOld, p)
+    const label n = newToOld.size();
+    #pragma omp parallel for schedule(static)
+    for (label p = 0; p < n; ++p)
     {
         points_[p] = points[newToOld[p]];
         radius_[p] = radius[newToOld[p]];

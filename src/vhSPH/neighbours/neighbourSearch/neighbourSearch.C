@@ -774,7 +774,9 @@ void Foam::neighbourSearch::filter
 
 void Foam::neighbourSearch::renumber(const labelUList& oldToNew)
 {
-    forAll(order_, k)
+    const label n = order_.size();
+    #pragma omp parallel for schedule(static)
+    for (label k = 0; k < n; ++k)
     {
         order_[k] = oldToNew[order_[k]];
     }
@@ -785,7 +787,9 @@ void Foam::neighbourSearch::renumber(const labelUList& oldToNew)
             e = oldToNew[index(e)] | (image(e) << imageShift);
         }
     };
-    forAll(chunks_, c)
+    const label nChunks = chunks_.size();
+    #pragma omp parallel for schedule(dynamic, 1)
+    for (label c = 0; c < nChunks; ++c)
     {
         renumberEntries(chunks_[c].neighbours);
         renumberEntries(chunks_[c].kept);

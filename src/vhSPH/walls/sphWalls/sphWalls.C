@@ -538,23 +538,54 @@ Foam::sphWalls::crossing Foam::sphWalls::behind
         {
             continue;
         }
-        forAll(x, i)
+        // in parallel: the count, and the deepest particle (the first of
+        // equals, as a loop in order finds it)
+        const label n = x.size();
+        label count = 0;
+        label worst = -1;
+        scalar worstY = 0;
+        #pragma omp parallel reduction(+:count)
         {
-            if (masked && wallOf[i] >= 0)
+            label myWorst = -1;
+            scalar myY = 0;
+            #pragma omp for schedule(static) nowait
+            for (label i = 0; i < n; ++i)
             {
-                continue;   // a wall's boundary particle, behind by design
-            }
-            const scalar y = mirrorDistance(walls_[w], x[i]);
-            if (y < 0)
-            {
-                ++result.count;
-                if (result.particle < 0 || y < result.distance)
+                if (masked && wallOf[i] >= 0)
                 {
-                    result.particle = i;
-                    result.wall = w;
-                    result.distance = y;
+                    continue;   // a wall's boundary particle, behind by design
+                }
+                const scalar y = mirrorDistance(walls_[w], x[i]);
+                if (y < 0)
+                {
+                    ++count;
+                    if (myWorst < 0 || y < myY)
+                    {
+                        myWorst = i;
+                        myY = y;
+                    }
                 }
             }
+            #pragma omp critical(sphWallsBehind)
+            if
+            (
+                myWorst >= 0
+             && (
+                    worst < 0 || myY < worstY
+                 || (myY == worstY && myWorst < worst)
+                )
+            )
+            {
+                worst = myWorst;
+                worstY = myY;
+            }
+        }
+        result.count += count;
+        if (worst >= 0 && (result.particle < 0 || worstY < result.distance))
+        {
+            result.particle = worst;
+            result.wall = w;
+            result.distance = worstY;
         }
     }
     const label n = contacts.offsets.size() - 1;
