@@ -251,6 +251,87 @@ TEST_CASE("neighbour lists equal brute force for varying radii, periodic images 
 }
 
 
+TEST_CASE("kept lists without removed points equal a fresh build of the others", "[neighbours][lists]")
+{
+    // Points moved by less than the skin allows, every 7th removed (an
+    // outflow): the kept lists cut to the others and filtered are, list by
+    // list and entry by entry, those of a build of the others alone
+    Random rnd(31);
+    const label n = 900;
+    vectorField x(n, Zero);
+    scalarField R(n);
+    labelList ids(n);
+    for (label i = 0; i < n; ++i)
+    {
+        x[i] = vector(rnd.sample01<scalar>(), rnd.sample01<scalar>(), 0);
+        R[i] = 0.04*(1 + x[i].x());
+        ids[i] = 3*i + 1;
+    }
+    periodicBox box;
+    box.length[1] = 1;
+    const List<Pair<vector>> mirrors(1, Pair<vector>(Zero, vector(1, 0, 0)));
+    const boundBox domain(point(-0.1, 0, -1), point(1.1, 1, 1));
+    const scalar skin = 0.3;
+
+    neighbourSearch kept(2, box, mirrors, 8);
+    kept.setKeyBox(domain);
+    kept.build(x, (1 + skin)*R, ids);
+    kept.keep(x, R, ids);
+
+    labelList oldToNew(n, -1);
+    DynamicList<label> stay;
+    for (label i = 0; i < n; ++i)
+    {
+        if (i % 7 != 3)
+        {
+            oldToNew[i] = stay.size();
+            stay.append(i);
+        }
+    }
+    const label m = stay.size();
+    vectorField y(m);
+    scalarField Ry(m);
+    labelList idy(m);
+    forAll(stay, k)
+    {
+        const label i = stay[k];
+        y[k] = x[i] + 0.2*skin*R[i]*vector(rnd.sample01<scalar>() - 0.5, rnd.sample01<scalar>() - 0.5, 0);
+        Ry[k] = R[i];
+        idy[k] = ids[i];
+    }
+    kept.removePoints(oldToNew);
+    kept.filter(y, Ry, idy);
+
+    neighbourSearch fresh(2, box, mirrors, 8);
+    fresh.setKeyBox(domain);
+    fresh.build(y, Ry, idy);
+
+    auto listsOf = [&](const neighbourSearch& s)
+    {
+        List<labelList> lists(m);
+        s.forAllParticles
+        (
+            [&](const label i, const label* nb, const label nn)
+            {
+                lists[i] = labelList(SubList<label>(UList<label>(const_cast<label*>(nb), nn), nn));
+            }
+        );
+        return lists;
+    };
+    const List<labelList> a(listsOf(kept)), b(listsOf(fresh));
+    label differ = 0, pairs = 0;
+    for (label i = 0; i < m; ++i)
+    {
+        pairs += b[i].size();
+        if (a[i] != b[i]) ++differ;
+    }
+    INFO("points " << m << " of " << n << ", pairs " << pairs);
+    CHECK(pairs > 5*m);
+    CHECK(kept.nPairs() == fresh.nPairs());
+    CHECK(differ == 0);
+}
+
+
 TEST_CASE("lists for the points from firstListed on equal those of the full build", "[neighbours]")
 {
     Random rnd(7);

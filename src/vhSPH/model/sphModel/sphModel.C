@@ -442,8 +442,13 @@ void Foam::sphModel::writeTimes(Ostream& os, const scalar output) const
         << nl
         << "Neighbour lists built " << pt.listBuilds << " times in "
         << pt.listUpdates << " updates (the others filtered from kept"
-        << " lists, neighbourSkin " << neighbourSkin_ << ")"
-        << nl << endl;
+        << " lists, neighbourSkin " << neighbourSkin_ << ")";
+    if (pt.listTrims)
+    {
+        os  << "; kept lists cut " << pt.listTrims << " times to the"
+            << " particles left after an outflow";
+    }
+    os  << nl << endl;
 }
 
 

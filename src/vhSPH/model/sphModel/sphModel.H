@@ -139,6 +139,8 @@ public:
         label migrated = 0;         //- Particles moved between ranks
         label listBuilds = 0;       //- Lists built (not filtered from kept)
         label listUpdates = 0;      //- Lists built or filtered
+        label listTrims = 0;        //- Kept lists cut to the particles
+                                    //- left after some were removed
 
         void reset() { *this = phaseTimes(); }
     };
@@ -338,6 +340,13 @@ private:
 
             //- Wall contacts of the local particles, for the search radii
             void findContacts();
+
+            //- Kept lists after particles were removed (an outflow): when
+            //- the particles are those of the build but some (in its
+            //- order) and the largest id the same (the ghosts' ids follow
+            //- it), the kept lists, ghosts and build without the particles
+            //- gone; false (nothing changed) otherwise.  Serial
+            bool dropRemovedParticles();
 
             //- Whether the kept lists can be used again: the same local
             //- particles on every rank (collective)

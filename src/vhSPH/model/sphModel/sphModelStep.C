@@ -192,7 +192,9 @@ void Foam::sphModel::reorderParticles()
     {
         labelList order;
         mortonOrder(cloud_.position, cloud_.id, dim_, order);
-        const bool keep = search_.kept() && listReuse_.sameParticles(cloud_.id);
+        const bool keep =
+            search_.kept()
+         && (listReuse_.sameParticles(cloud_.id) || dropRemovedParticles());
         cloud_.reorder(order);
         if (keep)
         {
@@ -429,7 +431,14 @@ void Foam::sphModel::buildLists()
         setSearchRadii(factor);
         findContacts();
         radiiSet = true;
-        if (returnReduce(listReuse_.sameParticles(cloud_.id), andOp<bool>()))
+        if
+        (
+            returnReduce
+            (
+                listReuse_.sameParticles(cloud_.id) || dropRemovedParticles(),
+                andOp<bool>()
+            )
+        )
         {
             walls_.moveGhosts(cloud_.position, ghosts_);
             const vectorField points(searchPositions());
@@ -531,6 +540,82 @@ void Foam::sphModel::buildLists()
     {
         search_.build(searchPositions(), searchRadii(searchRadius_), searchIds());
     }
+}
+
+
+bool Foam::sphModel::dropRemovedParticles()
+{
+    if (parallel_ || !search_.kept() || !listReuse_.valid())
+    {
+        return false;
+    }
+    const labelList& built = listReuse_.ids();
+    const label nB = built.size();
+    const label n = cloud_.size();
+    if (n >= nB || ghosts_.nReal != nB)
+    {
+        return false;
+    }
+
+    // The particles now among those of the build, in its order
+    const label nG = ghosts_.size();
+    labelList oldToNew(nB + nG, -1);
+    label j = 0;
+    for (label i = 0; i < nB && j < n; ++i)
+    {
+        if (built[i] == cloud_.id[j])
+        {
+            oldToNew[i] = j++;
+        }
+    }
+    label maxBuilt = -1, maxNow = -1;
+    for (const label id : built) maxBuilt = max(maxBuilt, id);
+    for (label i = 0; i < n; ++i) maxNow = max(maxNow, cloud_.id[i]);
+    if (j != n || maxBuilt != maxNow)
+    {
+        return false;
+    }
+
+    // The ghosts of the particles that stay
+    sphGhosts ghosts;
+    ghosts.clear(n);
+    DynamicList<point> position(nG);
+    DynamicList<label> parent(nG), mirror(nG), ids(nG);
+    DynamicList<tensor> jacobian(nG);
+    for (label i = 0; i < nB; ++i)
+    {
+        const label p = oldToNew[i];
+        if (p < 0)
+        {
+            continue;
+        }
+        for (label g = ghosts_.offsets[i]; g < ghosts_.offsets[i + 1]; ++g)
+        {
+            oldToNew[nB + g] = n + position.size();
+            position.append(ghosts_.position[g]);
+            parent.append(p);
+            jacobian.append(ghosts_.jacobian[g]);
+            mirror.append(ghosts_.mirror[g]);
+            ids.append(ghostIds_[g]);
+        }
+        ghosts.offsets[p + 1] = position.size();
+    }
+    for (label p = 0; p < n; ++p)
+    {
+        ghosts.offsets[p + 1] = max(ghosts.offsets[p + 1], ghosts.offsets[p]);
+    }
+    ghosts.position = pointField(std::move(position));
+    ghosts.parent.transfer(parent);
+    ghosts.jacobian = tensorField(std::move(jacobian));
+    ghosts.mirror.transfer(mirror);
+    ghosts_ = ghosts;
+    ghostIds_.transfer(ids);
+
+    search_.removePoints(oldToNew);
+    listReuse_.removePoints(oldToNew, cloud_.id);
+    keptNLocal_ = n;
+    ++times_.listTrims;
+    return true;
 }
 
 

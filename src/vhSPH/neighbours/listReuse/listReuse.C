@@ -58,6 +58,29 @@ void Foam::listReuse::renumber
 }
 
 
+void Foam::listReuse::removePoints
+(
+    const labelUList& oldToNew,
+    const labelUList& ids
+)
+{
+    label nNew = 0;
+    forAll(points_, p)
+    {
+        const label q = oldToNew[p];
+        if (q >= 0)
+        {
+            points_[q] = points_[p];
+            radius_[q] = radius_[p];
+            nNew = max(nNew, q + 1);
+        }
+    }
+    points_.setSize(nNew);
+    radius_.setSize(nNew);
+    ids_ = ids;
+}
+
+
 bool Foam::listReuse::sameParticles(const labelUList& ids) const
 {
     const label nIds = ids_.size();

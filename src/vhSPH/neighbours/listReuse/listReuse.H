@@ -80,6 +80,22 @@ public:
         //- newToOld[p]; ids the particles' ids in the new order
         void renumber(const labelUList& newToOld, const labelUList& ids);
 
+        //- The points of the build without those gone (oldToNew[p] -1,
+        //- else the point's new index); ids the particles' ids now
+        void removePoints(const labelUList& oldToNew, const labelUList& ids);
+
+        //- Whether there is a build
+        bool valid() const
+        {
+            return valid_;
+        }
+
+        //- The particles' ids at the build
+        const labelList& ids() const
+        {
+            return ids_;
+        }
+
         //- Forget the build
         void clear()
         {

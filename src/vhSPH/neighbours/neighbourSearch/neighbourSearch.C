@@ -797,6 +797,75 @@ void Foam::neighbourSearch::renumber(const labelUList& oldToNew)
 }
 
 
+void Foam::neighbourSearch::removePoints(const labelUList& oldToNew)
+{
+    if (!kept_)
+    {
+        FatalErrorInFunction
+            << "No kept lists to remove points from" << exit(FatalError);
+    }
+
+    // The kept lists of the points that stay, chunk by chunk
+    const label nChunks = chunks_.size();
+    labelList count(nChunks, Zero);
+    #pragma omp parallel for schedule(dynamic, 1)
+    for (label c = 0; c < nChunks; ++c)
+    {
+        chunk& ch = chunks_[c];
+        DynamicList<label> kept(ch.kept.size());
+        DynamicList<label> offsets(ch.end - ch.begin + 1);
+        offsets.append(0);
+        for (label k = ch.begin; k < ch.end; ++k)
+        {
+            if (oldToNew[order_[k]] < 0)
+            {
+                continue;
+            }
+            const label local = k - ch.begin;
+            for (label q = ch.keptOffsets[local]; q < ch.keptOffsets[local + 1]; ++q)
+            {
+                const label e = ch.kept[q];
+                const label j = oldToNew[index(e)];
+                if (j >= 0)
+                {
+                    kept.append(j | (image(e) << imageShift));
+                }
+            }
+            offsets.append(kept.size());
+        }
+        count[c] = offsets.size() - 1;
+        kept.shrink();
+        ch.kept.transfer(kept);
+        ch.keptOffsets = offsets;
+        ch.offsets.setSize(ch.keptOffsets.size());
+        ch.offsets = 0;
+        ch.neighbours.clear();
+    }
+
+    // The tree order of the points that stay, and the chunks' ranges in it
+    label nNew = 0;
+    forAll(order_, k)
+    {
+        const label p = oldToNew[order_[k]];
+        if (p >= 0)
+        {
+            order_[nNew++] = p;
+        }
+    }
+    order_.setSize(nNew);
+    label begin = 0;
+    forAll(chunks_, c)
+    {
+        chunks_[c].begin = begin;
+        begin += count[c];
+        chunks_[c].end = begin;
+    }
+    nodes_.clear();
+    leaves_.clear();
+    nPairs_ = 0;
+}
+
+
 size_t Foam::neighbourSearch::byteSize() const
 {
     size_t bytes = order_.size()*sizeof(label) + nodes_.capacity()*sizeof(node)

@@ -213,6 +213,12 @@ public:
         //- tree order and the lists, which stay those of the same points
         void renumber(const labelUList& oldToNew);
 
+        //- Kept lists without some of their points (oldToNew[j] -1: old
+        //- point j is gone, else its new index): the kept lists of the
+        //- others, in the tree order of the build.  The tree itself is
+        //- dropped (only build() needs it)
+        void removePoints(const labelUList& oldToNew);
+
         //- Whether there are kept lists
         bool kept() const
         {
