@@ -332,6 +332,85 @@ TEST_CASE("kept lists without removed points equal a fresh build of the others",
 }
 
 
+TEST_CASE("kept lists said to cover by relative moves equal a fresh build", "[neighbours][lists]")
+{
+    // Moves far beyond the skin but nearly uniform (a drift, a rotation,
+    // a shear) with noise, and one point thrown across: whenever
+    // listReuse::covers says the kept lists still hold every pair, the
+    // filtered lists are those of a fresh build, entry by entry; the test
+    // by moves relative to each other must have said so some of the times
+    Random rnd(5);
+    const label n = 1200;
+    vectorField x0(n, Zero);
+    scalarField R(n);
+    labelList ids(n);
+    for (label i = 0; i < n; ++i)
+    {
+        x0[i] = vector(2*rnd.sample01<scalar>(), rnd.sample01<scalar>(), 0);
+        R[i] = 0.03*(1 + x0[i].y());
+        ids[i] = i;
+    }
+    const scalar skin = 0.2;
+    const boundBox domain(point(-5, -5, -1), point(5, 5, 1));
+    neighbourSearch kept(2, periodicBox(), List<Pair<vector>>(), 8);
+    kept.setKeyBox(domain);
+    scalarField Rb((1 + skin)*R);
+    kept.build(x0, Rb, ids);
+    kept.keep(x0, R, ids);
+    listReuse reuse;
+    {
+        vectorField p(x0);
+        scalarField r(Rb);
+        reuse.reset(p, r, ids);
+    }
+    label nCovered = 0, nRelative = 0, nWrong = 0, nTrials = 0;
+    for (label trial = 0; trial < 60; ++trial)
+    {
+        const scalar s = 0.02*trial;                // up to 1.2: 30 R
+        const scalar noise = (trial % 3)*0.15*0.045;    // 0, 0.15 R, 0.3 R
+        vectorField x(n);
+        for (label i = 0; i < n; ++i)
+        {
+            const vector& p = x0[i];
+            vector d(s, 0.3*s, 0);                              // a drift
+            if (trial % 4 == 1) d += 0.05*s*vector(-p.y(), p.x(), 0);   // rotation
+            if (trial % 4 == 2) d += 0.05*s*vector(p.y(), 0, 0);        // shear
+            d += noise*vector(rnd.sample01<scalar>() - 0.5, rnd.sample01<scalar>() - 0.5, 0);
+            x[i] = p + d;
+        }
+        if (trial % 5 == 4)
+        {
+            x[17] = x0[400] + vector(s, 0.3*s, 0);      // thrown into another's place
+        }
+        bool relative = false;
+        ++nTrials;
+        if (!reuse.covers(x, R, ids, 2, &relative))
+        {
+            continue;
+        }
+        ++nCovered;
+        nRelative += relative;
+        kept.filter(x, R, ids);
+        neighbourSearch fresh(2, periodicBox(), List<Pair<vector>>(), 8);
+        fresh.setKeyBox(domain);
+        fresh.build(x, R, ids);
+        List<labelList> a(n), b(n);
+        kept.forAllParticles([&](const label i, const label* nb, const label nn)
+            { a[i] = labelList(SubList<label>(UList<label>(const_cast<label*>(nb), nn), nn)); });
+        fresh.forAllParticles([&](const label i, const label* nb, const label nn)
+            { b[i] = labelList(SubList<label>(UList<label>(const_cast<label*>(nb), nn), nn)); });
+        for (label i = 0; i < n; ++i)
+        {
+            if (a[i] != b[i]) ++nWrong;
+        }
+    }
+    INFO("trials " << nTrials << ", covered " << nCovered << ", by relative moves " << nRelative);
+    CHECK(nRelative > 10);
+    CHECK(nCovered < nTrials);
+    CHECK(nWrong == 0);
+}
+
+
 TEST_CASE("lists for the points from firstListed on equal those of the full build", "[neighbours]")
 {
     Random rnd(7);

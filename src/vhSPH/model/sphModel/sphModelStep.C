@@ -443,7 +443,29 @@ void Foam::sphModel::buildLists()
             walls_.moveGhosts(cloud_.position, ghosts_);
             const vectorField points(searchPositions());
             const scalarField radius(searchRadii(searchRadius_));
-            if (listReuse_.covers(points, radius, cloud_.id))
+            // by the largest move, else (serial, no images) by the moves
+            // relative to each other, the ghosts then checked apart
+            bool relative = false;
+            const label nL = cloud_.nLocal();
+            if
+            (
+                listReuse_.covers
+                (
+                    points, radius, cloud_.id,
+                    search_.images().size() == 1 ? dim_ : 0, &relative
+                )
+             && (
+                    !relative
+                 || walls_.ghostsHeld
+                    (
+                        SubField<vector>(cloud_.position, nL),
+                        SubField<vector>(listReuse_.points(), nL),
+                        ghosts_,
+                        max(SubField<scalar>(searchRadius_, nL)),
+                        listReuse_.maxBuildRadius()
+                    )
+                )
+            )
             {
                 search_.filter(points, radius, searchIds());
                 return;

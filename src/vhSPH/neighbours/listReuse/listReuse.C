@@ -6,6 +6,8 @@
 
 #include "listReuse.H"
 #include <cstring>
+#include <cmath>
+#include "boundBox.H"
 #include "PstreamReduceOps.H"
 
 // Relative allowance for the rounding of the distances
@@ -103,9 +105,15 @@ bool Foam::listReuse::covers
 (
     const vectorField& x,
     const scalarField& radius,
-    const labelUList& ids
+    const labelUList& ids,
+    const label dim,
+    bool* relativeUsed
 ) const
 {
+    if (relativeUsed)
+    {
+        *relativeUsed = false;
+    }
     const label n = points_.size();
     const bool same =
         sameParticles(ids) && x.size() == n && radius.size() == n;
@@ -134,7 +142,138 @@ bool Foam::listReuse::covers
         nShort +=
             !((radius[p] + d + maxMove)*(1 + roundingAllowance) <= radius_[p]);
     }
-    return returnReduce(nShort, sumOp<label>()) == 0;
+    if (returnReduce(nShort, sumOp<label>()) == 0)
+    {
+        return true;
+    }
+    if (dim > 0 && !Pstream::parRun() && coversByRelativeMoves(x, radius, dim))
+    {
+        if (relativeUsed)
+        {
+            *relativeUsed = true;
+        }
+        return true;
+    }
+    return false;
+}
+
+
+bool Foam::listReuse::coversByRelativeMoves
+(
+    const vectorField& x,
+    const scalarField& radius,
+    const label dim
+) const
+{
+    const label n = points_.size();
+    if (n == 0)
+    {
+        return true;
+    }
+
+    // The box of all moves: no two points moved apart by more than its
+    // diagonal
+    vector dLo(vector::uniform(GREAT)), dHi(vector::uniform(-GREAT));
+    for (label p = 0; p < n; ++p)
+    {
+        const vector d(x[p] - points_[p]);
+        dLo = min(dLo, d);
+        dHi = max(dHi, d);
+    }
+    const scalar maxRelative = mag(dHi - dLo);
+
+    // Cells of size max Rb over the points of the build (larger where they
+    // would be many more than the points)
+    const boundBox bb(points_, false);
+    scalar S = max(maxBuildRadius(), VSMALL);
+    label nc[3] = {1, 1, 1};
+    for (label pass = 0; pass < 64; ++pass)
+    {
+        scalar total = 1;
+        for (label k = 0; k < dim; ++k)
+        {
+            nc[k] = label(min(bb.span()[k]/S, scalar(1e9))) + 1;
+            total *= nc[k];
+        }
+        if (total <= 4*n + 64)
+        {
+            break;
+        }
+        S *= 2;
+    }
+    const point lo = bb.min();
+    auto cellOf = [&](const scalar c, const label k)
+    {
+        const scalar f = std::floor((c - lo[k])/S);
+        return f < 0 ? label(0) : f >= nc[k] ? nc[k] - 1 : label(f);
+    };
+    const label nCells = nc[0]*nc[1]*nc[2];
+    List<vector> cLo(nCells, vector::uniform(GREAT));
+    List<vector> cHi(nCells, vector::uniform(-GREAT));
+    for (label p = 0; p < n; ++p)
+    {
+        label ijk[3] = {0, 0, 0};
+        for (label k = 0; k < dim; ++k) ijk[k] = cellOf(points_[p][k], k);
+        const label c = ijk[0] + nc[0]*(ijk[1] + nc[1]*ijk[2]);
+        const vector d(x[p] - points_[p]);
+        cLo[c] = min(cLo[c], d);
+        cHi[c] = max(cHi[c], d);
+    }
+
+    label nShort = 0;
+    #pragma omp parallel for schedule(static) reduction(+:nShort)
+    for (label p = 0; p < n; ++p)
+    {
+        if (nShort)
+        {
+            continue;
+        }
+        const point& x0 = points_[p];
+        const vector dP(x[p] - x0);
+        const scalar Rp = radius[p];
+        const scalar Rb = radius_[p];
+        const scalar reach = Rp + maxRelative;
+        label first[3] = {0, 0, 0}, last[3] = {0, 0, 0};
+        for (label k = 0; k < dim; ++k)
+        {
+            first[k] = cellOf(x0[k] - reach, k);
+            last[k] = cellOf(x0[k] + reach, k);
+        }
+        bool ok = true;
+        for (label ck = first[2]; ck <= last[2] && ok; ++ck)
+        for (label cj = first[1]; cj <= last[1] && ok; ++cj)
+        for (label ci = first[0]; ci <= last[0] && ok; ++ci)
+        {
+            const label c = ci + nc[0]*(cj + nc[1]*ck);
+            if (cLo[c].x() > cHi[c].x())
+            {
+                continue;       // empty
+            }
+            // the largest move of a point of c relative to P, and the
+            // distance from x0 to the cell (whose points all lie in it)
+            const label idx[3] = {ci, cj, ck};
+            scalar w2 = 0, g2 = 0;
+            for (label k = 0; k < dim; ++k)
+            {
+                const scalar w = max(dP[k] - cLo[c][k], cHi[c][k] - dP[k]);
+                w2 += w*w;
+                const scalar cMin = lo[k] + idx[k]*S;
+                const scalar cMax = lo[k] + (idx[k] + 1)*S;
+                const scalar g = max(max(cMin - x0[k], x0[k] - cMax), scalar(0));
+                g2 += g*g;
+            }
+            const scalar need = (Rp + std::sqrt(w2))*(1 + roundingAllowance);
+            ok = need <= Rb || need*need*(1 + roundingAllowance) <= g2;
+        }
+        nShort += !ok;
+    }
+    return nShort == 0;
+}
+
+
+Foam::scalar Foam::listReuse::maxBuildRadius() const
+{
+    return radius_.size() ? max(radius_) : 0;
 }
 
 

@@ -21,6 +21,20 @@ Description
     A ghost a build would make now was made then too: its particle P is
     within max R of the wall, so was within max R + |u_P| <= max Rb.
 
+    Where that fails (the fast particles of a flow somewhere), the moves
+    relative to each other decide (serial, no periodic or symmetry images):
+    with the points of the build in cells of size max Rb, and for each cell
+    the box of its points' moves, a pair (P, J) with J in cell c is now at
+    least |x0_P - x0_J| - |u_P - u_J| >= dist(x0_P, c) - w_Pc apart, w_Pc
+    the distance from u_P to the farthest corner of c's box.  So the lists
+    hold the pairs within R_P of every P when for every cell c within
+    R_P + (the largest relative move) of x0_P
+
+        R_P + w_Pc <= Rb_P   or   R_P + w_Pc <= dist(x0_P, c).
+
+    Slow water far from the fast then keeps its lists; the ghosts are then
+    checked apart (sphWalls::ghostsHeld).
+
     The points must be the same (the particles' ids in the same order, the
     same ghosts); cover() says no when they are not.
 
@@ -56,6 +70,18 @@ class listReuse
 
         //- Whether there is a build
         bool valid_;
+
+
+    // Private Member Functions
+
+        //- Whether the lists hold every pair within R by the moves of the
+        //- points relative to each other (see above), in dim directions
+        bool coversByRelativeMoves
+        (
+            const vectorField& x,
+            const scalarField& radius,
+            const label dim
+        ) const;
 
 
 public:
@@ -114,12 +140,26 @@ public:
 
         //- Whether the lists of the build hold every pair within the radii
         //- R of the same points at x (with the same particle ids)
+        //- By the largest move, else (dim > 0: serial, the search without
+        //- images) by the moves relative to each other; relativeUsed: the
+        //- second said so (the ghosts are then to be checked apart)
         bool covers
         (
             const vectorField& x,
             const scalarField& radius,
-            const labelUList& ids
+            const labelUList& ids,
+            const label dim = 0,
+            bool* relativeUsed = nullptr
         ) const;
+
+        //- The largest build radius (max Rb)
+        scalar maxBuildRadius() const;
+
+        //- The points of the build
+        const vectorField& points() const
+        {
+            return points_;
+        }
 
         //- Memory held [bytes]
         size_t byteSize() const;

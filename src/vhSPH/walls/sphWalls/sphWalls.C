@@ -442,6 +442,61 @@ void Foam::sphWalls::moveGhosts
 }
 
 
+bool Foam::sphWalls::ghostsHeld
+(
+    const vectorField& x,
+    const vectorField& x0,
+    const sphGhosts& ghosts,
+    const scalar reach,
+    const scalar buildReach
+) const
+{
+    const labelList mirrorWalls(ghostMirrorWalls());
+    const label nW = mirrorWalls.size();
+    if (nW == 0)
+    {
+        return true;
+    }
+    const label n = x.size();
+    label nMissing = 0;
+    #pragma omp parallel for schedule(static) reduction(+:nMissing)
+    for (label i = 0; i < n; ++i)
+    {
+        // (the wall distances are 1-Lipschitz: a particle moved by d is
+        // within d of its distance then)
+        const scalar move = mag(x[i] - x0[i]);
+        if ((reach + move)*(1 + 1e-9) <= buildReach)
+        {
+            continue;
+        }
+        label nNear = 0, nearWall = -1;
+        for (label k = 0; k < nW; ++k)
+        {
+            point g;
+            tensor J;
+            scalar y;
+            walls_[mirrorWalls[k]].mirror(x[i], g, J, y);
+            // as buildGhosts tests it, with a rounding allowance
+            if (y >= 0 && y < reach*(1 + 1e-9))
+            {
+                ++nNear;
+                nearWall = k;
+            }
+        }
+        bool held = nNear == 0;
+        if (nNear == 1)
+        {
+            for (label g = ghosts.offsets[i]; g < ghosts.offsets[i + 1]; ++g)
+            {
+                held = held || ghosts.mirror[g] == nearWall;
+            }
+        }
+        nMissing += !held;
+    }
+    return nMissing == 0;
+}
+
+
 Foam::label Foam::sphWalls::reflectBehindMirrors
 (
     vectorField& x,
