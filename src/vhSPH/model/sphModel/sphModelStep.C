@@ -794,6 +794,24 @@ void Foam::sphModel::solveDensity()
             cloud_, search_, ghosts_, contacts_, *wallCorrection_,
             densityControls_, searchRadius_
         );
+
+        // The buffers' densities (and h) are prescribed, not solved: the
+        // reach that counts is that of their prescribed h (a buffer's
+        // outer row, half its kernel empty, solved to an h beyond the
+        // lists at every step and had them built and solved again)
+        prescribeBufferDensities();
+        stats_.density.nOutOfReach = 0;
+        if (densityControls_.variableH)
+        {
+            const scalar support = kernel_->supportRadius();
+            for (label i = 0; i < cloud_.nLocal(); ++i)
+            {
+                if (support*cloud_.smoothingLength[i] > searchRadius_[i]*(1 + 1e-12))
+                {
+                    ++stats_.density.nOutOfReach;
+                }
+            }
+        }
         const label nOutOfReach =
             returnReduce(stats_.density.nOutOfReach, sumOp<label>());
         if (nOutOfReach == 0 || attempt >= 3)
@@ -804,8 +822,6 @@ void Foam::sphModel::solveDensity()
         buildLists();
         ++stats_.nRebuilds;
     }
-
-    prescribeBufferDensities();
 
     // What the forces need of the halo: its density, h and beta
     if (parallel_)
