@@ -285,7 +285,7 @@ public:
         {
             const label nChunks = chunks_.size();
 
-            #pragma omp parallel for schedule(dynamic, 1)
+            #pragma omp parallel for schedule(static)
             for (label c = 0; c < nChunks; ++c)
             {
                 const chunk& ch = chunks_[c];
