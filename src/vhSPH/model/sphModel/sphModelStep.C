@@ -16,6 +16,7 @@ Description
 #include "PstreamReduceOps.H"
 #include "SubField.H"
 #include "ListListOps.H"
+#include "OStringStream.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -814,6 +815,43 @@ void Foam::sphModel::solveDensity()
         }
         const label nOutOfReach =
             returnReduce(stats_.density.nOutOfReach, sumOp<label>());
+        if (nOutOfReach && attempt >= 3)
+        {
+            // Given up: these particles' kernels reach past their lists
+            // (pairs missed).  Said the first times it happens
+            static label nSaid = 0;
+            if (nSaid < 10)
+            {
+                ++nSaid;
+                label first = -1;
+                const scalar support = kernel_->supportRadius();
+                for (label i = 0; i < cloud_.nLocal() && first < 0; ++i)
+                {
+                    if (support*cloud_.smoothingLength[i] > searchRadius_[i]*(1 + 1e-12))
+                    {
+                        first = i;
+                    }
+                }
+                string where;
+                if (first >= 0)
+                {
+                    OStringStream os;
+                    os  << "; on this rank particle " << cloud_.id[first]
+                        << " at " << cloud_.position[first] << ", 2h "
+                        << support*cloud_.smoothingLength[first]
+                        << " against its list radius " << searchRadius_[first];
+                    where = os.str();
+                }
+                WarningInFunction
+                    << nOutOfReach << " particle(s) still reach past their"
+                    << " neighbour lists after " << attempt << " rebuilds in"
+                    << " one step (h grew more than neighbourMargin "
+                    << neighbourMargin_ << " of constant/sphProperties allows"
+                    << " in each); their sums miss pairs this step"
+                    << where.c_str()
+                    << (nSaid == 10 ? " (not said again)" : "") << endl;
+            }
+        }
         if (nOutOfReach == 0 || attempt >= 3)
         {
             break;
