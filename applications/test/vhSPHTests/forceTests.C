@@ -22,6 +22,21 @@ using namespace vhSPHTest;
 namespace
 {
 
+//- The lists of a search, particle by particle (n points), as they stand
+List<labelList> listsOf(const neighbourSearch& search, const label n)
+{
+    List<labelList> lists(n);
+    search.forAllParticles
+    (
+        [&](const label i, const label* nb, const label nn)
+        {
+            lists[i] = labelList(SubList<label>(UList<label>(const_cast<label*>(nb), nn), nn));
+        }
+    );
+    return lists;
+}
+
+
 //- Largest |FD - T| over max |T| for the internal energy (g = 0 here)
 scalar forceEnergyMismatch
 (
@@ -306,19 +321,7 @@ TEST_CASE("kept lists without removed points equal a fresh build of the others",
     fresh.setKeyBox(domain);
     fresh.build(y, Ry, idy);
 
-    auto listsOf = [&](const neighbourSearch& s)
-    {
-        List<labelList> lists(m);
-        s.forAllParticles
-        (
-            [&](const label i, const label* nb, const label nn)
-            {
-                lists[i] = labelList(SubList<label>(UList<label>(const_cast<label*>(nb), nn), nn));
-            }
-        );
-        return lists;
-    };
-    const List<labelList> a(listsOf(kept)), b(listsOf(fresh));
+    const List<labelList> a(listsOf(kept, m)), b(listsOf(fresh, m));
     label differ = 0, pairs = 0;
     for (label i = 0; i < m; ++i)
     {
@@ -394,11 +397,7 @@ TEST_CASE("kept lists said to cover by relative moves equal a fresh build", "[ne
         neighbourSearch fresh(2, periodicBox(), List<Pair<vector>>(), 8);
         fresh.setKeyBox(domain);
         fresh.build(x, R, ids);
-        List<labelList> a(n), b(n);
-        kept.forAllParticles([&](const label i, const label* nb, const label nn)
-            { a[i] = labelList(SubList<label>(UList<label>(const_cast<label*>(nb), nn), nn)); });
-        fresh.forAllParticles([&](const label i, const label* nb, const label nn)
-            { b[i] = labelList(SubList<label>(UList<label>(const_cast<label*>(nb), nn), nn)); });
+        const List<labelList> a(listsOf(kept, n)), b(listsOf(fresh, n));
         for (label i = 0; i < n; ++i)
         {
             if (a[i] != b[i]) ++nWrong;
@@ -426,22 +425,14 @@ TEST_CASE("lists for the points from firstListed on equal those of the full buil
     }
     periodicBox box;
     box.length[1] = 1;
-    auto listsOf = [&](const label firstListed)
+    auto listsFrom = [&](const label firstListed)
     {
         neighbourSearch search(2, box, List<Pair<vector>>(), 8);
         search.build(x, R, ids, firstListed);
-        List<labelList> lists(n);
-        search.forAllParticles
-        (
-            [&](const label i, const label* nb, const label nn)
-            {
-                lists[i] = labelList(SubList<label>(UList<label>(const_cast<label*>(nb), nn), nn));
-            }
-        );
-        return lists;
+        return listsOf(search, n);
     };
-    const List<labelList> full(listsOf(0));
-    const List<labelList> part(listsOf(n/2));
+    const List<labelList> full(listsFrom(0));
+    const List<labelList> part(listsFrom(n/2));
     label differ = 0, emptyNotEmpty = 0, queryPairs = 0;
     for (label i = 0; i < n; ++i)
     {

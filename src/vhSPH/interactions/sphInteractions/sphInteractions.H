@@ -118,7 +118,8 @@ struct densityStatistics
     label firstUnconverged = -1;
     scalar worstResidual = 0;
 
-    //- Particles whose kernel grew past the search radius
+    //- Particles whose kernel grew past the search radius (set by
+    //- sphModel::solveDensity, with the buffers' prescribed h)
     label nOutOfReach = 0;
 
     //- Particles with a non-positive or non-finite result
@@ -206,8 +207,9 @@ public:
 
         //- Solve the density of every particle, starting from the current
         //- cloud.density; sets density, smoothingLength, beta, wallGamma,
-        //- nNeighbours, densityIterations.  searchRadius: the radii the
-        //- lists were built with (variable h is checked against them).
+        //- nNeighbours, densityIterations.  (Whether h grew past the lists
+        //- is the caller's to check: sphModel, which knows which densities
+        //- it prescribes.)
         virtual densityStatistics solveDensity
         (
             sphCloud& cloud,
@@ -215,8 +217,7 @@ public:
             const sphGhosts& ghosts,
             const wallContacts& contacts,
             const wallCorrection& correction,
-            const densityControls& controls,
-            const scalarField& searchRadius
+            const densityControls& controls
         ) const = 0;
 
         //- Acceleration from the internal and wall forces, -T_I/m_I

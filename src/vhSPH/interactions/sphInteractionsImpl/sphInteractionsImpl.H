@@ -178,8 +178,7 @@ public:
             const sphGhosts& ghosts,
             const wallContacts& contacts,
             const wallCorrection& correction,
-            const densityControls& controls,
-            const scalarField& searchRadius
+            const densityControls& controls
         ) const;
 
         virtual scalar internalForces

@@ -98,8 +98,7 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
     const sphGhosts& ghosts,
     const wallContacts& contacts,
     const wallCorrection& correction,
-    const densityControls& controls,
-    const scalarField& searchRadius
+    const densityControls& controls
 ) const
 {
     const label n = cloud.size();
@@ -304,14 +303,6 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
                 stats.firstInvalid = i;
             }
             ++stats.nInvalid;
-        }
-        if
-        (
-            variableH
-         && kernelShapes::supportRadius*h[i] > searchRadius[i]*(1 + 1e-12)
-        )
-        {
-            ++stats.nOutOfReach;
         }
         if (cappedFlag[i])
         {

@@ -360,6 +360,19 @@ private:
             //- reordered (new particle i is old particle order[i])
             void renumberLists(const labelUList& order);
 
+            //- The ghosts of some of the particles (new particle i is old
+            //- particle particles[i]), each after its particle in that
+            //- order, with their ids; the search's points: new point p is
+            //- old point newToOld[p] (returned)
+            labelList selectGhosts(const labelUList& particles);
+
+            //- Whether the lists are kept over steps (neighbourSkin > 0,
+            //- with a key box)
+            bool keepsLists() const
+            {
+                return neighbourSkin_ > 0 && domain_.valid();
+            }
+
             //- The points of the search (particles, then ghosts), their
             //- radii (a ghost its parent's) and ids
             tmp<vectorField> searchPositions() const;
@@ -448,7 +461,7 @@ public:
             //- are built every step
             scalar keptListSkin() const
             {
-                return domain_.valid() ? neighbourSkin_ : 0;
+                return keepsLists() ? neighbourSkin_ : 0;
             }
             const vector& bodyForce() const { return bodyForce_; }
             const stepStatistics& statistics() const { return stats_; }

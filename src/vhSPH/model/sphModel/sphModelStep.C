@@ -97,7 +97,7 @@ void Foam::sphModel::distribute(const bool rebalance)
     // the lists are built again (buildLists): any rank's particles may be
     // anywhere, the halo finds their neighbours.  The same on every rank
     // (search_.kept() is)
-    if (!balanced && neighbourSkin_ > 0 && domain_.valid() && search_.kept())
+    if (!balanced && keepsLists() && search_.kept())
     {
         migrationDue_ = true;
         stats_.nMigrated = 0;
@@ -185,7 +185,7 @@ void Foam::sphModel::reorderParticles()
     // that neighbours are near in memory.  Results do not depend on it: the
     // tree and the order of every sum over neighbours follow from positions
     // and ids alone.
-    if (parallel_ && neighbourSkin_ > 0 && domain_.valid())
+    if (parallel_ && keepsLists())
     {
         return;     // at the builds of the lists (buildLists)
     }
@@ -208,10 +208,28 @@ void Foam::sphModel::reorderParticles()
 void Foam::sphModel::renumberLists(const labelUList& order)
 {
     // The points of the search: particle i is old particle order[i], the
-    // ghosts follow their particles (in the order of each particle's)
-    const label n = order.size();
-    const label ng = ghosts_.size();
-    labelList newToOld(n + ng), oldToNew(n + ng);
+    // ghosts follow their particles
+    const labelList newToOld(selectGhosts(order));
+    labelList oldToNew(newToOld.size());
+    forAll(newToOld, p)
+    {
+        oldToNew[newToOld[p]] = p;
+    }
+    listReuse_.renumber(newToOld, cloud_.id);
+    search_.renumber(oldToNew);
+}
+
+
+Foam::labelList Foam::sphModel::selectGhosts(const labelUList& particles)
+{
+    const label nOld = ghosts_.nReal;
+    const label n = particles.size();
+    label ng = 0;
+    for (const label p : particles)
+    {
+        ng += ghosts_.offsets[p + 1] - ghosts_.offsets[p];
+    }
+    labelList newToOld(n + ng);
     sphGhosts ghosts;
     ghosts.clear(n);
     ghosts.position.setSize(ng);
@@ -222,9 +240,8 @@ void Foam::sphModel::renumberLists(const labelUList& order)
     label g = 0;
     for (label i = 0; i < n; ++i)
     {
-        const label p = order[i];
+        const label p = particles[i];
         newToOld[i] = p;
-        oldToNew[p] = i;
         for (label go = ghosts_.offsets[p]; go < ghosts_.offsets[p + 1]; ++go)
         {
             ghosts.position[g] = ghosts_.position[go];
@@ -232,16 +249,14 @@ void Foam::sphModel::renumberLists(const labelUList& order)
             ghosts.jacobian[g] = ghosts_.jacobian[go];
             ghosts.mirror[g] = ghosts_.mirror[go];
             ghostIds.append(ghostIds_[go]);
-            newToOld[n + g] = n + go;
-            oldToNew[n + go] = n + g;
+            newToOld[n + g] = nOld + go;
             ++g;
         }
         ghosts.offsets[i + 1] = g;
     }
     ghosts_ = ghosts;
     ghostIds_.transfer(ghostIds);
-    listReuse_.renumber(newToOld, cloud_.id);
-    search_.renumber(oldToNew);
+    return newToOld;
 }
 
 
@@ -421,7 +436,7 @@ void Foam::sphModel::buildLists()
     // of the positions alone), filtered while they still hold every pair
     // on every rank.  In parallel, the halo (the particles of other ranks
     // within reach, after the local ones) is then that of the build
-    const bool keep = neighbourSkin_ > 0 && domain_.valid();
+    const bool keep = keepsLists();
     bool radiiSet = false;
     if (keep && search_.kept() && (!parallel_ || keptLocalParticles()))
     {
@@ -581,58 +596,29 @@ bool Foam::sphModel::dropRemovedParticles()
     }
 
     // The particles now among those of the build, in its order
-    const label nG = ghosts_.size();
-    labelList oldToNew(nB + nG, -1);
-    label j = 0;
-    for (label i = 0; i < nB && j < n; ++i)
+    DynamicList<label> stay(n);
+    for (label i = 0; i < nB && stay.size() < n; ++i)
     {
-        if (built[i] == cloud_.id[j])
+        if (built[i] == cloud_.id[stay.size()])
         {
-            oldToNew[i] = j++;
+            stay.append(i);
         }
     }
     label maxBuilt = -1, maxNow = -1;
     for (const label id : built) maxBuilt = max(maxBuilt, id);
     for (label i = 0; i < n; ++i) maxNow = max(maxNow, cloud_.id[i]);
-    if (j != n || maxBuilt != maxNow)
+    if (stay.size() != n || maxBuilt != maxNow)
     {
         return false;
     }
 
-    // The ghosts of the particles that stay
-    sphGhosts ghosts;
-    ghosts.clear(n);
-    DynamicList<point> position(nG);
-    DynamicList<label> parent(nG), mirror(nG), ids(nG);
-    DynamicList<tensor> jacobian(nG);
-    for (label i = 0; i < nB; ++i)
+    // Their ghosts, and the search's points that stay
+    labelList oldToNew(nB + ghosts_.size(), -1);
+    const labelList newToOld(selectGhosts(stay));
+    forAll(newToOld, p)
     {
-        const label p = oldToNew[i];
-        if (p < 0)
-        {
-            continue;
-        }
-        for (label g = ghosts_.offsets[i]; g < ghosts_.offsets[i + 1]; ++g)
-        {
-            oldToNew[nB + g] = n + position.size();
-            position.append(ghosts_.position[g]);
-            parent.append(p);
-            jacobian.append(ghosts_.jacobian[g]);
-            mirror.append(ghosts_.mirror[g]);
-            ids.append(ghostIds_[g]);
-        }
-        ghosts.offsets[p + 1] = position.size();
+        oldToNew[newToOld[p]] = p;
     }
-    for (label p = 0; p < n; ++p)
-    {
-        ghosts.offsets[p + 1] = max(ghosts.offsets[p + 1], ghosts.offsets[p]);
-    }
-    ghosts.position = pointField(std::move(position));
-    ghosts.parent.transfer(parent);
-    ghosts.jacobian = tensorField(std::move(jacobian));
-    ghosts.mirror.transfer(mirror);
-    ghosts_ = ghosts;
-    ghostIds_.transfer(ids);
 
     search_.removePoints(oldToNew);
     listReuse_.removePoints(oldToNew, cloud_.id);
@@ -793,7 +779,7 @@ void Foam::sphModel::solveDensity()
         stats_.density = interactions_->solveDensity
         (
             cloud_, search_, ghosts_, contacts_, *wallCorrection_,
-            densityControls_, searchRadius_
+            densityControls_
         );
 
         // The buffers' densities (and h) are prescribed, not solved: the
@@ -802,13 +788,15 @@ void Foam::sphModel::solveDensity()
         // lists at every step and had them built and solved again)
         prescribeBufferDensities();
         stats_.density.nOutOfReach = 0;
+        label firstOutOfReach = -1;
+        const scalar support = kernel_->supportRadius();
         if (densityControls_.variableH)
         {
-            const scalar support = kernel_->supportRadius();
             for (label i = 0; i < cloud_.nLocal(); ++i)
             {
                 if (support*cloud_.smoothingLength[i] > searchRadius_[i]*(1 + 1e-12))
                 {
+                    if (firstOutOfReach < 0) firstOutOfReach = i;
                     ++stats_.density.nOutOfReach;
                 }
             }
@@ -823,23 +811,15 @@ void Foam::sphModel::solveDensity()
             if (nSaid < 10)
             {
                 ++nSaid;
-                label first = -1;
-                const scalar support = kernel_->supportRadius();
-                for (label i = 0; i < cloud_.nLocal() && first < 0; ++i)
-                {
-                    if (support*cloud_.smoothingLength[i] > searchRadius_[i]*(1 + 1e-12))
-                    {
-                        first = i;
-                    }
-                }
                 string where;
-                if (first >= 0)
+                if (firstOutOfReach >= 0)
                 {
+                    const label i = firstOutOfReach;
                     OStringStream os;
-                    os  << "; on this rank particle " << cloud_.id[first]
-                        << " at " << cloud_.position[first] << ", 2h "
-                        << support*cloud_.smoothingLength[first]
-                        << " against its list radius " << searchRadius_[first];
+                    os  << "; on this rank particle " << cloud_.id[i]
+                        << " at " << cloud_.position[i] << ", 2h "
+                        << support*cloud_.smoothingLength[i]
+                        << " against its list radius " << searchRadius_[i];
                     where = os.str();
                 }
                 WarningInFunction

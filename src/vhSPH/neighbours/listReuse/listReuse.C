@@ -85,10 +85,7 @@ void Foam::listReuse::removePoints
 
 bool Foam::listReuse::sameParticles(const labelUList& ids) const
 {
-    const label nIds = ids_.size();
-    return
-        valid_ && ids.size() == nIds
-     && (!nIds || !std::memcmp(ids_.cdata(), ids.cdata(), nIds*sizeof(label)));
+    return ids.size() == ids_.size() && sameLocalParticles(ids);
 }
 
 
