@@ -335,16 +335,17 @@ Foam::scalar Foam::sphRunChecks::bytesPerParticle(const sphModel& model)
     // for a fault's write, the reading's and the step's temporaries
     const scalar other = 180;
 
-    // Lists kept over steps (neighbourSkin > 0): the kept pairs,
-    // within (1 + skin) of the radius, and the build's points, radii, ids
-    // and moves (96 bytes a particle, measured with the 2-D wet dam of 1e6
-    // particles at skin 0.2: the peak 715 bytes a particle against 492
-    // without this term)
+    // Lists kept over steps (neighbourSkin > 0): the pairs within (1 + skin)
+    // of the radius, the neighbours among them (the lists above are
+    // these), and the build's points, radii, ids and moves (96 bytes a
+    // particle, measured with the 2-D wet dam of 1e6 particles at skin 0.2:
+    // the peak 715 bytes a particle against 492 without this term, when
+    // the neighbours were also held apart)
     const scalar skin = model.keptListSkin();
-    const scalar kept =
-        skin > 0 ? sizeof(label)*nbrs*pow(1 + skin, dim) + 96 : 0;
+    const scalar lists =
+        skin > 0 ? sizeof(label)*nbrs*pow(1 + skin, dim) + 96 : sizeof(label)*nbrs;
 
-    return sphCloud::bytesPerParticle() + sizeof(label)*nbrs + other + kept;
+    return sphCloud::bytesPerParticle() + lists + other;
 }
 
 

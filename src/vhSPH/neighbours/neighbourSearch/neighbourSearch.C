@@ -328,9 +328,8 @@ void Foam::neighbourSearch::build
     keys_.clear();
     forAll(chunks_, c)
     {
-        // the kept lists freed before the new ones grow
-        chunks_[c].kept.clearStorage();
-        chunks_[c].keptOffsets.clear();
+        // the lists freed before the new ones grow
+        chunks_[c].entries.clear();
     }
 
     if (n == 0)
@@ -382,8 +381,11 @@ void Foam::neighbourSearch::build
         ch.begin = nodes[leaves_[leafBegin]].begin;
         ch.end = nodes[leaves_[leafEnd - 1]].end;
         ch.offsets.setSize(ch.end - ch.begin + 1);
-        ch.neighbours.clear();
         ch.offsets[0] = 0;
+
+        // The chunk's lists, copied at its end into lists of their size
+        thread_local DynamicList<label> lists;
+        lists.clear();
 
         DynamicList<label> candidateLeaves(64);
         DynamicList<label> stack(64);
@@ -411,7 +413,7 @@ void Foam::neighbourSearch::build
             {
                 for (label k = L.begin; k < L.end; ++k)
                 {
-                    ch.offsets[k - ch.begin + 1] = ch.neighbours.size();
+                    ch.offsets[k - ch.begin + 1] = lists.size();
                 }
                 continue;
             }
@@ -544,7 +546,7 @@ void Foam::neighbourSearch::build
                 const label i = order[k];
                 if (i < firstListed)
                 {
-                    ch.offsets[k - ch.begin + 1] = ch.neighbours.size();
+                    ch.offsets[k - ch.begin + 1] = lists.size();
                     continue;
                 }
                 const point& xi = x[i];
@@ -593,15 +595,23 @@ void Foam::neighbourSearch::build
                         m += (code[c2] != i && r2 < R*R);
                     }
                 }
-                ch.neighbours.append(SubList<label>(keep, m));
-                ch.offsets[k - ch.begin + 1] = ch.neighbours.size();
+                lists.append(SubList<label>(keep, m));
+                ch.offsets[k - ch.begin + 1] = lists.size();
             }
+        }
+
+        ch.entries = lists;
+        const label nk = ch.end - ch.begin;
+        ch.count.setSize(nk);
+        for (label local = 0; local < nk; ++local)
+        {
+            ch.count[local] = ch.offsets[local + 1] - ch.offsets[local];
         }
     }
 
     forAll(chunks_, c)
     {
-        nPairs_ += chunks_[c].neighbours.size();
+        nPairs_ += chunks_[c].entries.size();
     }
 }
 
@@ -619,14 +629,10 @@ void Foam::neighbourSearch::keep
             << "Kept lists need a key box (setKeyBox): the order of a"
             << " fresh build would depend on the points" << exit(FatalError);
     }
-    forAll(chunks_, c)
-    {
-        chunk& ch = chunks_[c];
-        ch.kept.transfer(ch.neighbours);
-        ch.kept.shrink();       // kept as they are, with no room to grow
-        ch.keptOffsets.transfer(ch.offsets);
-        ch.offsets.setSize(ch.keptOffsets.size());
-    }
+    // The lists of the build are kept as they are; only build() needs the
+    // tree
+    nodes_.clearStorage();
+    leaves_.clearStorage();
     kept_ = true;
     filter(x, radius, ids);
 }
@@ -665,109 +671,129 @@ void Foam::neighbourSearch::filter
     const uint64_t* __restrict__ key = keys_.cdata();
     const labelList& order = order_;
 
-    #pragma omp parallel for schedule(dynamic, 1)
-    for (label c = 0; c < nChunks; ++c)
+    // The order of a fresh build: by image (build() visits them in turn),
+    // then along the tree (Morton key, ties by id: the order of the leaves
+    // and within each)
+    typedef unsigned __int128 rankType;
+
+    #pragma omp parallel
     {
-        chunk& ch = chunks_[c];
-        ch.offsets[0] = 0;
-        label* __restrict__ all = ch.kept.data();
+        // a thread's buffers
+        std::vector<rankType> rank, movedRank;
+        std::vector<label> movedEntry;
+        std::vector<unsigned char> reach;
 
-        // Filtered into a buffer, then copied to lists with 5% room to
-        // grow (lists that grew by doubling held up to twice their size)
-        thread_local DynamicList<label> filtered;
-        filtered.clear();
-
-        // The order of a fresh build: by image (build() visits them in
-        // turn), then along the tree (Morton key, ties by id: the order of
-        // the leaves and within each)
-        typedef unsigned __int128 rankType;
-        thread_local std::vector<rankType> rank;
-
-        for (label k = ch.begin; k < ch.end; ++k)
+        #pragma omp for schedule(dynamic, 1)
+        for (label c = 0; c < nChunks; ++c)
         {
-            const label local = k - ch.begin;
-            const label i = order[k];
-            label* __restrict__ e = all + ch.keptOffsets[local];
-            const label m = ch.keptOffsets[local + 1] - ch.keptOffsets[local];
-            if (label(rank.size()) < m)
+            chunk& ch = chunks_[c];
+            label* __restrict__ all = ch.entries.data();
+
+            for (label k = ch.begin; k < ch.end; ++k)
             {
-                rank.resize(2*m);
-            }
-            rankType* __restrict__ s = rank.data();
-            for (label q = 0; q < m; ++q)
-            {
-                const label j = index(e[q]);
-                s[q] =
-                    (rankType(image(e[q])) << 96)
-                  | (rankType(key[j]) << 32)
-                  | rankType(uint32_t(ids[j]) ^ 0x80000000u);
-            }
-            // by insertion, in place: the order of the last filter, which
-            // the particles' small moves change little
-            for (label q = 1; q < m; ++q)
-            {
-                if (s[q] < s[q - 1])
+                const label local = k - ch.begin;
+                const label i = order[k];
+                label* __restrict__ e = all + ch.offsets[local];
+                const label m = ch.offsets[local + 1] - ch.offsets[local];
+                const label nIn = ch.count[local];
+                if (label(rank.size()) < m)
                 {
-                    const rankType t = s[q];
-                    const label te = e[q];
-                    label p = q;
-                    do
+                    rank.resize(2*m);
+                    movedRank.resize(2*m);
+                    movedEntry.resize(2*m);
+                    reach.resize(2*m);
+                }
+                rankType* __restrict__ s = rank.data();
+                unsigned char* __restrict__ within = reach.data();
+
+                // Each entry within max(R_I, R_J), tested as build() tests
+                // it, and its rank
+                const point& xi = x[i];
+                const scalar Ri = radius[i];
+                label nKept = 0, nKeptFirst = 0;
+                for (label q = 0; q < m; ++q)
+                {
+                    const label entry = e[q];
+                    const label j = index(entry);
+                    const label imagei = image(entry);
+                    const point p = imagei == 0 ? x[j] : images_[imagei].apply(x[j]);
+                    const scalar dx = p.x() - xi.x();
+                    scalar r2 = dx*dx;
+                    if (dim > 1)
                     {
-                        s[p] = s[p - 1];
-                        e[p] = e[p - 1];
-                        --p;
-                    } while (p > 0 && t < s[p - 1]);
-                    s[p] = t;
-                    e[p] = te;
+                        const scalar dy = p.y() - xi.y();
+                        r2 += dy*dy;
+                    }
+                    if (dim > 2)
+                    {
+                        const scalar dz = p.z() - xi.z();
+                        r2 += dz*dz;
+                    }
+                    const scalar R = max(Ri, radius[j]);
+                    const bool in = (entry != i && r2 < R*R);
+                    within[q] = in;
+                    nKept += in;
+                    nKeptFirst += in & (q < nIn);
+                    s[q] =
+                        (rankType(imagei) << 96)
+                      | (rankType(key[j]) << 32)
+                      | rankType(uint32_t(ids[j]) ^ 0x80000000u);
                 }
-            }
 
-            // Those within max(R_I, R_J), tested as build() tests them
-            const point& xi = x[i];
-            const scalar Ri = radius[i];
-            const label first = filtered.size();
-            filtered.setSize(first + m);
-            label* __restrict__ kept = filtered.data() + first;
-            label nKept = 0;
-            for (label q = 0; q < m; ++q)
-            {
-                const label entry = e[q];
-                const label j = index(entry);
-                const label imagei = image(entry);
-                const point p = imagei == 0 ? x[j] : images_[imagei].apply(x[j]);
-                const scalar dx = p.x() - xi.x();
-                scalar r2 = dx*dx;
-                if (dim > 1)
+                // The neighbours first (those of the last filter, in its
+                // order, then those that came into reach), the others after
+                // them in no order
+                if (nKeptFirst != nIn || nKept != nIn)
                 {
-                    const scalar dy = p.y() - xi.y();
-                    r2 += dy*dy;
+                    rankType* __restrict__ ts = movedRank.data();
+                    label* __restrict__ te = movedEntry.data();
+                    label a = 0, b = nKept;
+                    for (label q = 0; q < m; ++q)
+                    {
+                        const label to = within[q] ? a : b;
+                        ts[to] = s[q];
+                        te[to] = e[q];
+                        a += within[q];
+                        b += !within[q];
+                    }
+                    std::memcpy(e, te, m*sizeof(label));
+                    std::memcpy(s, ts, nKept*sizeof(rankType));
                 }
-                if (dim > 2)
-                {
-                    const scalar dz = p.z() - xi.z();
-                    r2 += dz*dz;
-                }
-                const scalar R = max(Ri, radius[j]);
-                kept[nKept] = entry;
-                nKept += (entry != i && r2 < R*R);
-            }
-            filtered.setSize(first + nKept);
-            ch.offsets[local + 1] = filtered.size();
-        }
 
-        const label size = filtered.size();
-        if (ch.neighbours.capacity() < size || ch.neighbours.capacity() > 1.1*size + 16)
-        {
-            ch.neighbours.clearStorage();
-            ch.neighbours.setCapacity(1.05*size + 16);
+                // The neighbours sorted by insertion, in place: from the
+                // order of the last filter, which the particles' small moves
+                // change little
+                for (label q = 1; q < nKept; ++q)
+                {
+                    if (s[q] < s[q - 1])
+                    {
+                        const rankType t = s[q];
+                        const label te = e[q];
+                        label p = q;
+                        do
+                        {
+                            s[p] = s[p - 1];
+                            e[p] = e[p - 1];
+                            --p;
+                        } while (p > 0 && t < s[p - 1]);
+                        s[p] = t;
+                        e[p] = te;
+                    }
+                }
+                ch.count[local] = nKept;
+            }
         }
-        ch.neighbours = filtered;
     }
+    keys_.clear();
 
     nPairs_ = 0;
     forAll(chunks_, c)
     {
-        nPairs_ += chunks_[c].neighbours.size();
+        const chunk& ch = chunks_[c];
+        forAll(ch.count, local)
+        {
+            nPairs_ += ch.count[local];
+        }
     }
 }
 
@@ -780,19 +806,14 @@ void Foam::neighbourSearch::renumber(const labelUList& oldToNew)
     {
         order_[k] = oldToNew[order_[k]];
     }
-    auto renumberEntries = [&](UList<label>& entries)
-    {
-        for (label& e : entries)
-        {
-            e = oldToNew[index(e)] | (image(e) << imageShift);
-        }
-    };
     const label nChunks = chunks_.size();
     #pragma omp parallel for schedule(dynamic, 1)
     for (label c = 0; c < nChunks; ++c)
     {
-        renumberEntries(chunks_[c].neighbours);
-        renumberEntries(chunks_[c].kept);
+        for (label& e : chunks_[c].entries)
+        {
+            e = oldToNew[index(e)] | (image(e) << imageShift);
+        }
     }
 }
 
@@ -805,15 +826,17 @@ void Foam::neighbourSearch::removePoints(const labelUList& oldToNew)
             << "No kept lists to remove points from" << exit(FatalError);
     }
 
-    // The kept lists of the points that stay, chunk by chunk
+    // The kept lists of the points that stay, chunk by chunk, each in its
+    // order (the neighbours of the last filter first)
     const label nChunks = chunks_.size();
-    labelList count(nChunks, Zero);
+    labelList nStay(nChunks, Zero);
     #pragma omp parallel for schedule(dynamic, 1)
     for (label c = 0; c < nChunks; ++c)
     {
         chunk& ch = chunks_[c];
-        DynamicList<label> kept(ch.kept.size());
+        DynamicList<label> entries(ch.entries.size());
         DynamicList<label> offsets(ch.end - ch.begin + 1);
+        DynamicList<label> count(ch.end - ch.begin);
         offsets.append(0);
         for (label k = ch.begin; k < ch.end; ++k)
         {
@@ -822,24 +845,25 @@ void Foam::neighbourSearch::removePoints(const labelUList& oldToNew)
                 continue;
             }
             const label local = k - ch.begin;
-            for (label q = ch.keptOffsets[local]; q < ch.keptOffsets[local + 1]; ++q)
+            const label first = ch.offsets[local];
+            label nIn = 0;
+            for (label q = first; q < ch.offsets[local + 1]; ++q)
             {
-                const label e = ch.kept[q];
+                const label e = ch.entries[q];
                 const label j = oldToNew[index(e)];
                 if (j >= 0)
                 {
-                    kept.append(j | (image(e) << imageShift));
+                    entries.append(j | (image(e) << imageShift));
+                    nIn += (q - first < ch.count[local]);
                 }
             }
-            offsets.append(kept.size());
+            offsets.append(entries.size());
+            count.append(nIn);
         }
-        count[c] = offsets.size() - 1;
-        kept.shrink();
-        ch.kept.transfer(kept);
-        ch.keptOffsets = offsets;
-        ch.offsets.setSize(ch.keptOffsets.size());
-        ch.offsets = 0;
-        ch.neighbours.clear();
+        nStay[c] = count.size();
+        ch.entries = entries;
+        ch.offsets = offsets;
+        ch.count = count;
     }
 
     // The tree order of the points that stay, and the chunks' ranges in it
@@ -857,7 +881,7 @@ void Foam::neighbourSearch::removePoints(const labelUList& oldToNew)
     forAll(chunks_, c)
     {
         chunks_[c].begin = begin;
-        begin += count[c];
+        begin += nStay[c];
         chunks_[c].end = begin;
     }
     nodes_.clear();
@@ -873,9 +897,8 @@ size_t Foam::neighbourSearch::byteSize() const
     forAll(chunks_, c)
     {
         bytes += chunks_[c].offsets.size()*sizeof(label)
-            + chunks_[c].neighbours.capacity()*sizeof(label)
-            + chunks_[c].keptOffsets.size()*sizeof(label)
-            + chunks_[c].kept.capacity()*sizeof(label);
+            + chunks_[c].count.size()*sizeof(label)
+            + chunks_[c].entries.size()*sizeof(label);
     }
     bytes += keys_.size()*sizeof(uint64_t);
     return bytes;

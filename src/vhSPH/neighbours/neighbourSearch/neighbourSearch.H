@@ -80,18 +80,17 @@ public:
         label right;
     };
 
-    //- Neighbour lists of a range of the tree order
+    //- Neighbour lists of a range of the tree order: particle k's
+    //- entries are entries[offsets[k - begin], offsets[k - begin + 1]),
+    //- the first count[k - begin] of them its neighbours (the rest, with
+    //- kept lists, those of the larger radius of the build that are not)
     struct chunk
     {
         label begin = 0;        //- Range in the tree order
         label end = 0;
         labelList offsets;      //- Size end - begin + 1
-        DynamicList<label> neighbours;
-
-        //- Kept lists (keep()): within the larger radius of the build, in
-        //- the order of the last filter()
-        labelList keptOffsets;
-        DynamicList<label> kept;
+        labelList count;        //- Size end - begin
+        List<label> entries;
     };
 
 
@@ -133,7 +132,7 @@ private:
         //- Whether the chunks hold kept lists (keep())
         bool kept_;
 
-        //- Sort keys of the points (filter())
+        //- Sort keys of the points (filter(): freed after it)
         List<uint64_t> keys_;
 
 
@@ -188,7 +187,9 @@ public:
 
         //- Keep the lists just built (with a radius larger than needed,
         //- for the lists of later positions: Verlet lists), then filter()
-        //- them.  Needs a key box (setKeyBox) and lists of every point
+        //- them: the kept lists are the lists of the build, in place, and
+        //- each filter puts a particle's neighbours first.  The tree is
+        //- freed.  Needs a key box (setKeyBox) and lists of every point
         void keep
         (
             const vectorField& x,
@@ -201,7 +202,8 @@ public:
         //- within reach: each pair within max(R_I, R_J), in the tree order
         //- of x (Morton key, then id), tested as build() tests it.  So the
         //- lists are bitwise those of a fresh build, whenever they were
-        //- kept
+        //- kept.  In place: each particle's neighbours first, the kept
+        //- entries beyond reach after them, in no order
         void filter
         (
             const vectorField& x,
@@ -289,16 +291,15 @@ public:
             for (label c = 0; c < nChunks; ++c)
             {
                 const chunk& ch = chunks_[c];
-                const label* nbrs = ch.neighbours.cdata();
+                const label* nbrs = ch.entries.cdata();
                 for (label k = ch.begin; k < ch.end; ++k)
                 {
                     const label local = k - ch.begin;
-                    const label first = ch.offsets[local];
                     func
                     (
                         order_[k],
-                        nbrs + first,
-                        ch.offsets[local + 1] - first
+                        nbrs + ch.offsets[local],
+                        ch.count[local]
                     );
                 }
             }
