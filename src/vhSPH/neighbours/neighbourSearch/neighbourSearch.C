@@ -77,8 +77,7 @@ Foam::neighbourSearch::neighbourSearch
     leaves_(),
     chunks_(),
     nPairs_(0),
-    kept_(false),
-    keys_()
+    kept_(false)
 {
     // Periodic shifts: each periodic direction by 0, +L, -L
     List<vector> shifts(1, Zero);
@@ -325,7 +324,6 @@ void Foam::neighbourSearch::build
     leaves_.clear();
     nPairs_ = 0;
     kept_ = false;
-    keys_.clear();
     forAll(chunks_, c)
     {
         // the lists freed before the new ones grow
@@ -652,29 +650,31 @@ void Foam::neighbourSearch::filter
             << "No kept lists for " << n << " points" << exit(FatalError);
     }
 
-    // The keys of the tree's order, as mortonOrder makes them
+    // The rank of each point in the tree's order: its key, as mortonOrder
+    // makes it, then its id
     const point keyLo = keyBox_.min();
     const vector keySpan = max(keyBox_.max() - keyLo, vector::uniform(VSMALL));
-    keys_.setSize(n);
+    typedef unsigned __int128 rankType;
+    std::vector<rankType> pointRank(n);
     {
-        uint64_t* __restrict__ key = keys_.data();
+        rankType* __restrict__ pr = pointRank.data();
         const label dim = dim_;
         #pragma omp parallel for schedule(static)
         for (label j = 0; j < n; ++j)
         {
-            key[j] = mortonKey(x[j], keyLo, keySpan, dim);
+            pr[j] = (rankType(mortonKey(x[j], keyLo, keySpan, dim)) << 32)
+                  | rankType(uint32_t(ids[j]) ^ 0x80000000u);
         }
     }
 
     const label nChunks = chunks_.size();
     const label dim = dim_;
-    const uint64_t* __restrict__ key = keys_.cdata();
+    const rankType* __restrict__ pr = pointRank.data();
     const labelList& order = order_;
 
     // The order of a fresh build: by image (build() visits them in turn),
     // then along the tree (Morton key, ties by id: the order of the leaves
     // and within each)
-    typedef unsigned __int128 rankType;
 
     #pragma omp parallel
     {
@@ -736,8 +736,7 @@ void Foam::neighbourSearch::filter
                     nKeptFirst += in & (q < nIn);
                     s[q] =
                         (rankType(imagei) << 96)
-                      | (rankType(key[j]) << 32)
-                      | rankType(uint32_t(ids[j]) ^ 0x80000000u);
+                      | pr[j];
                 }
 
                 // The neighbours first (those of the last filter, in its
@@ -784,7 +783,6 @@ void Foam::neighbourSearch::filter
             }
         }
     }
-    keys_.clear();
 
     nPairs_ = 0;
     forAll(chunks_, c)
@@ -900,7 +898,6 @@ size_t Foam::neighbourSearch::byteSize() const
             + chunks_[c].count.size()*sizeof(label)
             + chunks_[c].entries.size()*sizeof(label);
     }
-    bytes += keys_.size()*sizeof(uint64_t);
     return bytes;
 }
 

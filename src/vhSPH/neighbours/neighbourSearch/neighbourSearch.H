@@ -132,9 +132,6 @@ private:
         //- Whether the chunks hold kept lists (keep())
         bool kept_;
 
-        //- Sort keys of the points (filter(): freed after it)
-        List<uint64_t> keys_;
-
 
     // Private Member Functions
 
