@@ -16,6 +16,10 @@ TIMING = re.compile(
     r"particle-steps/s (\S+); Newton-Raphson corrections per particle-step (\S+)", re.M)
 
 
+OFWHICH = re.compile(
+    r"^Of which \(wall-clock s per step\): bed (\S+), friction (\S+), open boundaries (\S+);", re.M)
+
+
 def load(name):
     d = os.path.join(runs, name)
     log = open(os.path.join(d, "log.vhSPHFoam")).read()
@@ -24,9 +28,16 @@ def load(name):
     for m in TIMING.finditer(log):
         steps = int(m.group(1))
         parts = [float(m.group(i)) for i in range(2, 8)]
-        blocks.append({"steps": steps, "search": parts[0], "density": parts[1], "forces": parts[2],
-                       "integration": parts[3], "output": parts[4], "total": parts[5],
-                       "corrections": float(m.group(9))})
+        block = {"steps": steps, "search": parts[0], "density": parts[1], "forces": parts[2],
+                 "integration": parts[3], "output": parts[4], "total": parts[5],
+                 "corrections": float(m.group(9))}
+        # the bed, the friction and the open boundaries, within those parts
+        nxt = log.find("Timing of ", m.end())
+        w = OFWHICH.search(log, m.end(), nxt if nxt >= 0 else len(log))
+        if w:
+            for k, v in zip(("bed", "friction", "openBoundaries"), w.groups()):
+                block[k] = float(v)
+        blocks.append(block)
     mem = re.search(r"^Memory: (\S+) bytes per particle", log, re.M)
     rss = int(open(os.path.join(d, "maxrss")).read().split()[-1])*1024
     # NAME-SIZE-THREADS[-constantH], or NAME-SIZE-RrTt: R ranks of T threads
@@ -51,6 +62,9 @@ def combine(blocks):
     for k in ("search", "density", "forces", "integration", "output", "total"):
         r[k] = sum(b[k]*b["steps"] for b in blocks)/steps
     r["corrections"] = sum(b["corrections"]*b["steps"] for b in blocks)/steps
+    for k in ("bed", "friction", "openBoundaries"):
+        if any(k in b for b in blocks):
+            r[k] = sum(b.get(k, 0)*b["steps"] for b in blocks)/steps
     return r
 
 
@@ -132,6 +146,16 @@ for r in result["runs"]:
                  (", %d threads of 1 rank: %.2f" % (r["cores"], thr["particleStepsPerSecondPerCore"]/one["particleStepsPerSecondPerCore"])) if thr and one else "",
                  100*r.get("haloFraction", float("nan")), r.get("haloSentPerStep", float("nan")),
                  r.get("haloBytesPerStep", float("nan"))/1e6))
+for r in result["runs"]:
+    if r["name"].startswith("okushiri") and "bed" in r:
+        share = (r["bed"] + r["friction"] + r["openBoundaries"])/r["total"]
+        summary["okushiriTerrainShare"] = share
+        print("  %s (%d particles at the start, %d steps): a step %.3g s: search %.0f%%, density %.0f%%, forces %.0f%%,"
+              " integration %.0f%%, output %.0f%%; of which the bed %.1f%%, the friction %.1f%%, the open boundary %.1f%%:"
+              " %.1f%% together (issue 14: at most 15%%)"
+              % (r["name"], r["particles"], r["steps"], r["total"],
+                 *(100*r[k]/r["total"] for k in ("search", "density", "forces", "integration", "output",
+                                                  "bed", "friction", "openBoundaries")), 100*share))
 result["summary"] = summary
 with open(os.path.join(out, "benchmark.json"), "w") as f:
     json.dump(result, f, indent=1)

@@ -117,6 +117,14 @@ def from_log(case):
         for k, v in zip(("search", "density", "forces", "integration", "output", "total"),
                         m.groups()[1:]):
             parts[k] = parts.get(k, 0.0) + n * float(v.rstrip(";,"))
+    # the bed, the friction and the open boundaries, within those parts
+    for block in text.split("Timing of ")[1:]:
+        m = re.match(r"(\d+) steps", block)
+        w = re.search(r"^Of which \(wall-clock s per step\): bed (\S+), friction (\S+), "
+                      r"open boundaries (\S+);", block, re.M)
+        if m and w:
+            for k, v in zip(("bed", "friction", "openBoundaries"), w.groups()):
+                parts[k] = parts.get(k, 0.0) + int(m.group(1)) * float(v.rstrip(";,"))
     return {"account": max(acc) if acc else float("nan"),
             "cpu": float(cpu[-1][0]) if cpu else float("nan"),
             "clock": float(cpu[-1][1]) if cpu else float("nan"),
@@ -219,6 +227,10 @@ def main():
     if ph.get("total"):
         print("    step time: " + ", ".join("%s %.1f%%" % (k, 100 * ph[k] / ph["total"])
                                          for k in ("search", "density", "forces", "integration", "output")))
+        if "bed" in ph:
+            print("    of which: bed %.1f%%, friction %.1f%%, open boundaries %.1f%%: %.1f%% together (issue 14: at most 15%%)"
+                  % tuple(100 * x / ph["total"] for x in (ph["bed"], ph["friction"], ph["openBoundaries"],
+                                                           ph["bed"] + ph["friction"] + ph["openBoundaries"])))
     out["bars"] = bars
     out["passed"] = all(ok for _, ok, _ in checks)
     with open(os.path.join(case, "validation.json"), "w") as f:

@@ -11,6 +11,7 @@
 #include "PstreamReduceOps.H"
 #include "Map.H"
 #include "Pair.H"
+#include "scopedTimer.H"
 #include <chrono>
 #include <cstdio>
 
@@ -505,11 +506,17 @@ void Foam::sphCase::evolve()
     model_->distribute(false);
 
     // Inflow and outflow: particles made, joined to the fluid, removed
-    openBoundaries_.apply
-    (
-        *model_, runTime_.value() - runTime_.deltaTValue(),
-        runTime_.deltaTValue()
-    );
+    // (timed as a part of the step's integration)
+    {
+        sphModel::phaseTimes& times = model_->times();
+        scopedTimer stepTimer(times.integration);
+        scopedTimer timer(times.openBoundaries);
+        openBoundaries_.apply
+        (
+            *model_, runTime_.value() - runTime_.deltaTValue(),
+            runTime_.deltaTValue()
+        );
+    }
 
     if (checks_.needsLastGoodState())
     {

@@ -448,6 +448,14 @@ void Foam::sphModel::writeTimes(Ostream& os, const scalar output) const
         os  << "; kept lists cut " << pt.listTrims << " times to the"
             << " particles left after an outflow";
     }
+    if (pt.bed > 0 || pt.friction > 0 || pt.openBoundaries > 0)
+    {
+        os  << nl << "Of which (wall-clock s per step): bed "
+            << pt.bed/pt.steps << ", friction " << pt.friction/pt.steps
+            << ", open boundaries " << pt.openBoundaries/pt.steps
+            << "; together " << 100*(pt.bed + pt.friction + pt.openBoundaries)/max(total, VSMALL)
+            << "% of the step";
+    }
     os  << nl << endl;
 }
 

@@ -133,6 +133,13 @@ public:
         scalar density = 0;
         scalar forces = 0;
         scalar integration = 0;
+        //- Within those: the bed (its values and gradient, its force),
+        //- the bed friction, and the open boundaries (particles made,
+        //- joined and removed before the step, the buffers' prescribed
+        //- states in it)
+        scalar bed = 0;
+        scalar friction = 0;
+        scalar openBoundaries = 0;
         label steps = 0;
         label iterations = 0;       //- Newton-Raphson corrections, summed
         label particleSteps = 0;

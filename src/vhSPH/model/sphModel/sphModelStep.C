@@ -31,6 +31,7 @@ bool Foam::sphModel::step(const scalar dt)
         reorderParticles();
         if (friction)
         {
+            scopedTimer frictionTimer(times_.friction);
             frictionLoss = applyFriction(0.5*dt);
         }
         kickAndDrift(dt);
@@ -63,6 +64,7 @@ bool Foam::sphModel::step(const scalar dt)
         dissipated_ += 0.5*dt*(rateOld + dissipationRate_);
         if (friction)
         {
+            scopedTimer frictionTimer(times_.friction);
             frictionLoss += applyFriction(0.5*dt);
             const scalar work = returnReduce(frictionLoss, sumOp<scalar>());
             frictionWork_ += work;
@@ -861,6 +863,7 @@ void Foam::sphModel::prescribeBufferDensities()
     {
         return;
     }
+    scopedTimer timer(times_.openBoundaries);
     const label n = cloud_.nLocal();
     const label nb = bufferDensity_.size();
     for (label i = 0; i < n; ++i)
@@ -885,6 +888,7 @@ void Foam::sphModel::holdBuffers()
     {
         return;
     }
+    scopedTimer timer(times_.openBoundaries);
     const label n = cloud_.nLocal();
     for (label i = 0; i < n; ++i)
     {
@@ -922,6 +926,7 @@ void Foam::sphModel::evaluateBed()
     const label n = cloud_.nLocal();
     if (!bed_->flat())
     {
+        scopedTimer timer(times_.bed);
         bedGradient_.setSize(n);
         bed_->values(cloud_.position, n, cloud_.bedElevation, bedGradient_);
     }
@@ -975,6 +980,7 @@ void Foam::sphModel::computeAccelerations(const vectorField& U)
     // The bed: the potential sum m_I g b(x_I) gives F_I = -m_I g grad b
     if (!bed_->flat())
     {
+        scopedTimer timer(times_.bed);
         vectorField& a = cloud_.acceleration;
         const label n = cloud_.nLocal();
         #pragma omp parallel for schedule(static)
