@@ -866,6 +866,7 @@ void Foam::sphModel::prescribeBufferDensities()
     scopedTimer timer(times_.openBoundaries);
     const label n = cloud_.nLocal();
     const label nb = bufferDensity_.size();
+    #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
         const label b = cloud_.bufferOf[i];
@@ -890,6 +891,7 @@ void Foam::sphModel::holdBuffers()
     }
     scopedTimer timer(times_.openBoundaries);
     const label n = cloud_.nLocal();
+    #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
         if (cloud_.bufferOf[i] >= 0)

@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "riemannBoundary.H"
+#include <omp.h>
 #include "sphModel.H"
 #include "shallowWater.H"
 #include "sphDictionaryChecks.H"
@@ -82,26 +83,41 @@ void Foam::openBoundaries::riemann::fluidInside
 
     // (summed in the order of the particles' ids: the same on any number of
     // ranks, and the same in parallel as in serial)
+    // (the terms found in threads, each thread's in a list of its own, then
+    // gathered: the order they are added in does not matter)
     const sphCloud& cloud = model.cloud();
-    orderedSum<3> sums;
-    for (label i = 0; i < cloud.nLocal(); ++i)
+    const label n = cloud.nLocal();
+    List<orderedSum<3>> found(1);
+    #pragma omp parallel
     {
-        const point& x = cloud.position[i];
-        if (cloud.bufferOf[i] >= 0 || !beside(x))
+        #pragma omp single
+        found.setSize(omp_get_num_threads());
+        orderedSum<3>& mine = found[omp_get_thread_num()];
+        #pragma omp for schedule(static)
+        for (label i = 0; i < n; ++i)
         {
-            continue;
+            const point& x = cloud.position[i];
+            if (cloud.bufferOf[i] >= 0 || !beside(x))
+            {
+                continue;
+            }
+            const scalar w =
+                kernel.W(mag(across(x) - xiProbe), hProbe)
+               *cloud.mass[i]/cloud.density[i];
+            if (w > 0)
+            {
+                mine.add
+                (
+                    cloud.id[i],
+                    {w, w*(cloud.velocity[i] & normal_), w*cloud.density[i]/rhoW}
+                );
+            }
         }
-        const scalar w =
-            kernel.W(mag(across(x) - xiProbe), hProbe)
-           *cloud.mass[i]/cloud.density[i];
-        if (w > 0)
-        {
-            sums.add
-            (
-                cloud.id[i],
-                {w, w*(cloud.velocity[i] & normal_), w*cloud.density[i]/rhoW}
-            );
-        }
+    }
+    orderedSum<3> sums;
+    for (const orderedSum<3>& part : found)
+    {
+        sums.append(part);
     }
     const orderedSum<3>::terms total(sums.sums());
     const scalar sumW = total[0], sumWu = total[1], sumWd = total[2];

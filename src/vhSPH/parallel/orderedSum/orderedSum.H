@@ -56,6 +56,13 @@ public:
         terms_.append(t);
     }
 
+    //- The terms of another (those of a thread)
+    void append(const orderedSum& other)
+    {
+        ids_.append(other.ids_);
+        terms_.append(other.terms_);
+    }
+
     //- The N sums over every rank's particles, in the order of their ids
     terms sums() const
     {
