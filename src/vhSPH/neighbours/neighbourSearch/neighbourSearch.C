@@ -672,10 +672,7 @@ void Foam::neighbourSearch::filter
     const rankType* __restrict__ pr = pointRank.data();
     const labelList& order = order_;
 
-    // The order of a fresh build: by image (build() visits them in turn),
-    // then along the tree (Morton key, ties by id: the order of the leaves
-    // and within each)
-
+    label nPairs = 0;
     #pragma omp parallel
     {
         // a thread's buffers
@@ -683,7 +680,7 @@ void Foam::neighbourSearch::filter
         std::vector<label> movedEntry;
         std::vector<unsigned char> reach;
 
-        #pragma omp for schedule(dynamic, 1)
+        #pragma omp for schedule(dynamic, 1) reduction(+:nPairs)
         for (label c = 0; c < nChunks; ++c)
         {
             chunk& ch = chunks_[c];
@@ -734,9 +731,10 @@ void Foam::neighbourSearch::filter
                     within[q] = in;
                     nKept += in;
                     nKeptFirst += in & (q < nIn);
-                    s[q] =
-                        (rankType(imagei) << 96)
-                      | pr[j];
+                    // the order of a fresh build: by image (build() visits
+                    // them in turn), then along the tree (Morton key, ties
+                    // by id: the order of the leaves and within each)
+                    s[q] = (rankType(imagei) << 96) | pr[j];
                 }
 
                 // The neighbours first (those of the last filter, in its
@@ -780,19 +778,11 @@ void Foam::neighbourSearch::filter
                     }
                 }
                 ch.count[local] = nKept;
+                nPairs += nKept;
             }
         }
     }
-
-    nPairs_ = 0;
-    forAll(chunks_, c)
-    {
-        const chunk& ch = chunks_[c];
-        forAll(ch.count, local)
-        {
-            nPairs_ += ch.count[local];
-        }
-    }
+    nPairs_ = nPairs;
 }
 
 

@@ -82,9 +82,8 @@ void Foam::openBoundaries::riemann::fluidInside
     const sphKernel& kernel = model.kernel();
 
     // (summed in the order of the particles' ids: the same on any number of
-    // ranks, and the same in parallel as in serial)
-    // (the terms found in threads, each thread's in a list of its own, then
-    // gathered: the order they are added in does not matter)
+    // ranks and threads, and the same in parallel as in serial; so each
+    // thread gathers its terms in a list of its own, in any order)
     const sphCloud& cloud = model.cloud();
     const label n = cloud.nLocal();
     List<orderedSum<3>> found(1);
