@@ -89,7 +89,7 @@ TEST_CASE("Newton-Raphson converges in a few iterations from the guess (57)", "[
         forAll(c.density, i)
         {
             const scalar constancy =
-                mag(c.density[i]*sqr(c.smoothingLength[i])/c.hConstant[i] - 1);
+                mag(c.density[i]*sqr(c.smoothingLength[i])/c.hConstant(i) - 1);
             worstConstancy = max(worstConstancy, constancy);
         }
     }

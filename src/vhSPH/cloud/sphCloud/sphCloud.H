@@ -90,6 +90,9 @@ private:
         //- Number of halo particles at the end of the fields
         label nHalo_ = 0;
 
+        //- hRatio^d: rho h^d = hRatio^d m (8), the same for every particle
+        scalar hConstantPerMass_ = 1;
+
 
 public:
 
@@ -116,6 +119,23 @@ public:
         label nHalo() const
         {
             return nHalo_;
+        }
+
+        //- rho h^d of particle i (8): hRatio^d m_i (its h(rho) from it)
+        scalar hConstant(const label i) const
+        {
+            return hConstantPerMass_*mass[i];
+        }
+
+        //- hRatio^d (the model sets it; 1 until then)
+        scalar hConstantPerMass() const
+        {
+            return hConstantPerMass_;
+        }
+
+        void setHConstantPerMass(const scalar hd)
+        {
+            hConstantPerMass_ = hd;
         }
 
         //- Resize every field (new particles take the initial values); no

@@ -34,12 +34,14 @@ Description
       - position x, velocity v (at the step, v^n), acceleration a^n, and
         during a step the velocity at the half step v^(n+1/2) (59)
       - mass m, density rho (for shallow water rho_w times the depth, 63)
-      - smoothing length h and the constant rho h^d = hConstant (8)
+      - smoothing length h (its constant rho h^d = hRatio^d m, 8, is
+        sphCloud::hConstant, from the mass)
       - densityRate (25) and that of the step before (the guess 57)
-      - pressure p, sound speed c, internal energy per unit mass pi (33)
+      - pressure p and sound speed c (the internal energy per unit mass
+        pi, 33, is the equation of state's of rho where a total needs it)
       - beta (24), wall correction Gamma (5)
-      - the bed elevation b(x_I) and the free surface eta = b + depth
-        (shallow water; sphBed)
+      - the free surface eta = b(x_I) + depth (shallow water; sphBed; the
+        bed elevation b(x_I) is the model's, where the bed is not flat)
       - nNeighbours (within 2h), densityIterations, origId, origProcId
       - bufferOf: the open boundary whose buffer holds the particle (its
         depth and velocity prescribed), -1 for the fluid (sphOpenBoundaries)
@@ -60,15 +62,12 @@ FIELD(vector, halfStepVelocity,  "halfStepVelocity", carried,                   
 FIELD(scalar, mass,              "mass",             written|initial|required|carried|haloSearch, Zero)  \
 FIELD(scalar, density,           "rho",              written|initial|required|carried|haloForces, Zero)  \
 FIELD(scalar, smoothingLength,   "smoothingLength",  written|restart|carried|haloSearch|haloForces, Zero)  \
-FIELD(scalar, hConstant,         "hConstant",        carried,                               Zero)  \
 FIELD(scalar, densityRate,       "densityRate",      written|restart|carried,               Zero)  \
 FIELD(scalar, densityRateOld,    "densityRateOld",   written|restart|carried,               Zero)  \
 FIELD(scalar, pressure,          "p",                written,                               Zero)  \
 FIELD(scalar, soundSpeed,        "soundSpeed",       0,                                     Zero)  \
-FIELD(scalar, internalEnergy,    "internalEnergy",   0,                                     Zero)  \
 FIELD(scalar, beta,              "beta",             haloForces,                            Zero)  \
 FIELD(scalar, wallGamma,         "wallCorrection",   written,                               1.0)   \
-FIELD(scalar, bedElevation,      "bed",              0,                                     Zero)  \
 FIELD(scalar, freeSurface,       "eta",              written|shallowWater,                  Zero)  \
 FIELD(label,  nNeighbours,       "nNeighbours",      written,                               Zero)  \
 FIELD(label,  densityIterations, "densityIterations", written,                              Zero)  \

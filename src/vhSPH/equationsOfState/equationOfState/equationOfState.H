@@ -105,13 +105,12 @@ public:
         //- Reference density (rhoW for shallow water)
         virtual scalar referenceDensity() const = 0;
 
-        //- p, c and pi of every particle
+        //- p and c of every particle
         virtual void correct
         (
             const scalarField& rho,
             scalarField& p,
-            scalarField& c,
-            scalarField& pi
+            scalarField& c
         ) const = 0;
 };
 

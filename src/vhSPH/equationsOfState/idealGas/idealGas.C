@@ -47,21 +47,18 @@ void Foam::equationsOfState::idealGas::correct
 (
     const scalarField& rho,
     scalarField& p,
-    scalarField& c,
-    scalarField& pi
+    scalarField& c
 ) const
 {
     const label n = rho.size();
     p.setSize(n);
     c.setSize(n);
-    pi.setSize(n);
 
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
         p[i] = this->p(rho[i]);
         c[i] = this->c(rho[i]);
-        pi[i] = this->pi(rho[i]);
     }
 }
 

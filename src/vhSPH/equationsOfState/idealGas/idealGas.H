@@ -96,8 +96,7 @@ public:
         (
             const scalarField& rho,
             scalarField& p,
-            scalarField& c,
-            scalarField& pi
+            scalarField& c
         ) const;
 };
 

@@ -109,8 +109,7 @@ public:
         (
             const scalarField& rho,
             scalarField& p,
-            scalarField& c,
-            scalarField& pi
+            scalarField& c
         ) const;
 };
 

@@ -109,7 +109,8 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
 
     scalarField& rho = cloud.density;
     scalarField& h = cloud.smoothingLength;
-    const scalarField& C = cloud.hConstant;
+    // rho h^d of particle i (8), hRatio^d m_i
+    const scalar hd = cloud.hConstantPerMass();
 
     // Relative residual left at each particle
     scalarField residual(n, Zero);
@@ -141,7 +142,7 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
             scalar rhoi = rho[i];
             const scalar hMax = min
             (
-                maxHRatio*particleRelations::hFromDensity<Dim>(C[i], rhoRef),
+                maxHRatio*particleRelations::hFromDensity<Dim>((hd*m[i]), rhoRef),
                 maxH
             );
             // h held in [hMin, hMax]: outside, the particle keeps the bound
@@ -151,7 +152,7 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
             {
                 return hRho > hMax ? hMax : hRho < hMin ? hMin : hRho;
             };
-            scalar hi = variableH ? particleRelations::hFromDensity<Dim>(C[i], rhoi) : h[i];
+            scalar hi = variableH ? particleRelations::hFromDensity<Dim>((hd*m[i]), rhoi) : h[i];
             bool capped = variableH && bound(hi) != hi;
             hi = bound(hi);
             scalar S = 0, alpha = 0, Gamma = 1, hdGammadh = 0;
@@ -206,7 +207,7 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
                 {
                     rhoi = S/Gamma;
                     residual[i] = 0;
-                    const scalar hRho = particleRelations::hFromDensity<Dim>(C[i], rhoi);
+                    const scalar hRho = particleRelations::hFromDensity<Dim>((hd*m[i]), rhoi);
                     if (capped && bound(hRho) == hRho)
                     {
                         // back within the bounds: solve with h = h(rho)
@@ -237,7 +238,7 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
                 if (!(rhoNew < 2*rhoi)) { rhoNew = 2*rhoi; guarded = true; }
 
                 const scalar step = mag(rhoNew - rhoi)/rhoi;
-                const scalar hNew = particleRelations::hFromDensity<Dim>(C[i], rhoNew);
+                const scalar hNew = particleRelations::hFromDensity<Dim>((hd*m[i]), rhoNew);
                 ++iter;
 
                 if (!guarded && step <= acceptStep)

@@ -60,7 +60,7 @@ Foam::sphPointInterpolation::sphPointInterpolation
             ghosts.parent, model.dim(), boundBox(points, false), 0
         );
         halo.exchange(c, sphCloud::haloSearch | sphCloud::haloForces, true);
-        model.eos().correct(c.density, c.pressure, c.soundSpeed, c.internalEnergy);
+        model.eos().correct(c.density, c.pressure, c.soundSpeed);
     }
     const sphCloud& cloud = withHalo.valid() ? *withHalo : model.cloud();
     const label nP = cloud.size();

@@ -112,6 +112,7 @@ Foam::sphModel::sphModel
     bodyForce_(inPlane(g)),
     gBed_(mag(g)),
     bedGradient_(),
+    bedElevation_(),
     periodic_(periodicBox::read(dict, bounds, dim_)),
     cloud_(),
     parallel_(Pstream::parRun()),
@@ -155,6 +156,9 @@ Foam::sphModel::sphModel
             "openBoundaries", "friction"
         }
     );
+
+    // rho h^d = hRatio^d m (eq. 8): h0 = hRatio (m/rho0)^(1/d)
+    cloud_.setHConstantPerMass(pow(hRatio_, dim_));
 
     // A bed is the shallow water's, over the whole domain
     if (!bed_->flat())
@@ -205,18 +209,13 @@ Foam::sphModel::sphModel
 
 void Foam::sphModel::initialise()
 {
-    const scalar hd = pow(hRatio_, dim_);
-
     forAll(cloud_.position, i)
     {
         periodic_.wrapPoint(cloud_.position[i]);
         cloud_.velocity[i] = inPlane(cloud_.velocity[i]);
-
-        // rho h^d = hRatio^d m  (eq. 8): h0 = hRatio (m/rho0)^(1/d)
-        cloud_.hConstant[i] = hd*cloud_.mass[i];
         cloud_.smoothingLength[i] = particleRelations::hFromDensity
         (
-            cloud_.hConstant[i], cloud_.density[i], dim_
+            cloud_.hConstant(i), cloud_.density[i], dim_
         );
     }
 
@@ -232,23 +231,17 @@ void Foam::sphModel::initialise()
 
 void Foam::sphModel::restart()
 {
-    const scalar hd = pow(hRatio_, dim_);
     forAll(cloud_.position, i)
     {
-        cloud_.hConstant[i] = hd*cloud_.mass[i];
         if (densityControls_.variableH)
         {
             cloud_.smoothingLength[i] = particleRelations::hFromDensity
             (
-                cloud_.hConstant[i], cloud_.density[i], dim_
+                cloud_.hConstant(i), cloud_.density[i], dim_
             );
         }
     }
-    eos_->correct
-    (
-        cloud_.density, cloud_.pressure, cloud_.soundSpeed,
-        cloud_.internalEnergy
-    );
+    eos_->correct(cloud_.density, cloud_.pressure, cloud_.soundSpeed);
     evaluateBed();
 
     // The lists and contacts of the written state (the time step's barrier
@@ -320,11 +313,11 @@ Foam::sphModel::totals Foam::sphModel::computeTotals() const
         t.momentum += m*v;
         t.angularMomentum += m*(c.position[i] ^ v);
         t.kinetic += 0.5*m*magSqr(v);
-        t.internal += m*c.internalEnergy[i];
+        t.internal += m*eos_->pi(c.density[i]);
         t.potential -= m*(bodyForce_ & c.position[i]);
         if (bed)
         {
-            t.potential += m*gBed_*c.bedElevation[i];
+            t.potential += m*gBed_*bedElevation_[i];
         }
     }
     t.wallContact = barrier_.energy(c, contacts_);

@@ -228,6 +228,9 @@ private:
         //- grad b at the local particles, for the bed force of the step
         vectorField bedGradient_;
 
+        //- The bed elevation b(x_I) at the particles (empty for a flat bed)
+        scalarField bedElevation_;
+
         //- Periodic directions
         periodicBox periodic_;
 

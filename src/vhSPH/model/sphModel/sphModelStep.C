@@ -390,7 +390,8 @@ void Foam::sphModel::predictDensity(const scalar dt)
     }
     scalarField& rho = cloud_.density;
     scalarField& h = cloud_.smoothingLength;
-    const scalarField& C = cloud_.hConstant;
+    const scalarField& m = cloud_.mass;
+    const scalar hd = cloud_.hConstantPerMass();
     const scalarField& rate = cloud_.densityRate;
     const scalarField& rateOld = cloud_.densityRateOld;
     const scalar ab2 = lastDeltaT_ > 0 ? 0.5*dt/lastDeltaT_ : 0;
@@ -403,7 +404,7 @@ void Foam::sphModel::predictDensity(const scalar dt)
         const scalar rateMid = rate[i] + ab2*(rate[i] - rateOld[i]);
         // (57), at most a factor e per step (the solution corrects the rest)
         rho[i] *= std::exp(min(max(dt*rateMid/rho[i], scalar(-1)), scalar(1)));
-        h[i] = particleRelations::hFromDensity(C[i], rho[i], dim_);
+        h[i] = particleRelations::hFromDensity(hd*m[i], rho[i], dim_);
         // not below the floor (the lists' radius: a floored particle would
         // otherwise rebuild them every step); a NaN h stays NaN
         if (h[i] < minH)
@@ -849,11 +850,7 @@ void Foam::sphModel::solveDensity()
         halo_.exchange(cloud_, sphCloud::haloForces, false);
     }
 
-    eos_->correct
-    (
-        cloud_.density, cloud_.pressure, cloud_.soundSpeed,
-        cloud_.internalEnergy
-    );
+    eos_->correct(cloud_.density, cloud_.pressure, cloud_.soundSpeed);
 }
 
 
@@ -875,7 +872,7 @@ void Foam::sphModel::prescribeBufferDensities()
             cloud_.density[i] = bufferDensity_[b];
             cloud_.smoothingLength[i] = particleRelations::hFromDensity
             (
-                cloud_.hConstant[i], cloud_.density[i], dim_
+                cloud_.hConstant(i), cloud_.density[i], dim_
             );
             cloud_.beta[i] = bufferBeta_[b];
         }
@@ -930,17 +927,19 @@ void Foam::sphModel::evaluateBed()
     {
         scopedTimer timer(times_.bed);
         bedGradient_.setSize(n);
-        bed_->values(cloud_.position, n, cloud_.bedElevation, bedGradient_);
+        bedElevation_.setSize(n);
+        bed_->values(cloud_.position, n, bedElevation_, bedGradient_);
     }
     if (eos_->isShallowWater())
     {
         // eta = b + depth, depth = rho/rhoW (63)
         const scalar rhoW = eos_->referenceDensity();
         scalarField& eta = cloud_.freeSurface;
+        const bool flat = bed_->flat();
         #pragma omp parallel for schedule(static)
         for (label i = 0; i < n; ++i)
         {
-            eta[i] = cloud_.bedElevation[i] + cloud_.density[i]/rhoW;
+            eta[i] = (flat ? 0 : bedElevation_[i]) + cloud_.density[i]/rhoW;
         }
     }
 }

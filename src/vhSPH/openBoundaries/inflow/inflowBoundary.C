@@ -174,7 +174,6 @@ Foam::scalar Foam::openBoundaries::inflow::makeLayer
         cloud.velocity[k] = U;
         cloud.mass[k] = mass_;
         cloud.density[k] = rho;
-        cloud.hConstant[k] = C;
         cloud.smoothingLength[k] =
             particleRelations::hFromDensity(C, rho, dim_);
         cloud.id[k] = id;

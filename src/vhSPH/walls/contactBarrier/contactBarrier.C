@@ -37,7 +37,7 @@ inline Foam::scalar Foam::contactBarrier::reach
 {
     const scalar h =
         variableH_
-      ? particleRelations::hFromDensity(cloud.hConstant[i], rhoRef_, dim_)
+      ? particleRelations::hFromDensity(cloud.hConstant(i), rhoRef_, dim_)
       : cloud.smoothingLength[i];
     return fraction_*h;
 }
