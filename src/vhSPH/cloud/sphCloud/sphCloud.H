@@ -127,7 +127,10 @@ public:
             return hConstantPerMass_*mass[i];
         }
 
-        //- hRatio^d (the model sets it; 1 until then)
+        //- hRatio^d (the model sets it at its construction, initialise()
+        //- and restart(); 1 until then; a copy or assignment takes it
+        //- from the source, so a cloud assigned to the model's holds 1
+        //- until the model's initialise())
         scalar hConstantPerMass() const
         {
             return hConstantPerMass_;

@@ -209,6 +209,8 @@ Foam::sphModel::sphModel
 
 void Foam::sphModel::initialise()
 {
+    // rho h^d = hRatio^d m (eq. 8), again: the cloud may have been assigned
+    cloud_.setHConstantPerMass(pow(hRatio_, dim_));
     forAll(cloud_.position, i)
     {
         periodic_.wrapPoint(cloud_.position[i]);
@@ -231,6 +233,7 @@ void Foam::sphModel::initialise()
 
 void Foam::sphModel::restart()
 {
+    cloud_.setHConstantPerMass(pow(hRatio_, dim_));
     forAll(cloud_.position, i)
     {
         if (densityControls_.variableH)
