@@ -40,8 +40,8 @@ Description
       - pressure p and sound speed c (the internal energy per unit mass
         pi, 33, is the equation of state's of rho where a total needs it)
       - beta (24), wall correction Gamma (5)
-      - the free surface eta = b(x_I) + depth (shallow water; sphBed; the
-        bed elevation b(x_I) is the model's, where the bed is not flat)
+      (the bed elevation b(x_I) is the model's, where the bed is not flat;
+      the free surface eta = b + depth is made when written, sphCaseWriter)
       - nNeighbours (within 2h), densityIterations, origId, origProcId
       - bufferOf: the open boundary whose buffer holds the particle (its
         depth and velocity prescribed), -1 for the fluid (sphOpenBoundaries)
@@ -68,7 +68,6 @@ FIELD(scalar, pressure,          "p",                written,                   
 FIELD(scalar, soundSpeed,        "soundSpeed",       0,                                     Zero)  \
 FIELD(scalar, beta,              "beta",             haloForces,                            Zero)  \
 FIELD(scalar, wallGamma,         "wallCorrection",   written,                               1.0)   \
-FIELD(scalar, freeSurface,       "eta",              written|shallowWater,                  Zero)  \
 FIELD(label,  nNeighbours,       "nNeighbours",      written,                               Zero)  \
 FIELD(label,  densityIterations, "densityIterations", written,                              Zero)  \
 FIELD(label,  id,                "origId",           written|initial|carried|haloSearch,    -1)    \

@@ -49,11 +49,18 @@ void Foam::sphCaseWriter::write
 
     io_.beginWrite(timeName, runTime_.writeFormat());
 
+    // The bed at the particles written (for their free surface)
+    scalarField bed;
+    if (model.eos().isShallowWater() && !model.bed().flat())
+    {
+        bed.setSize(cloud.size());
+        model.bed().values(cloud.position, cloud.size(), bed);
+    }
     io_.writeCloud
     (
         cloud, cells, sphCloud::written,
         model.eos().isShallowWater() ? model.eos().referenceDensity() : 0,
-        model.hasOpenBoundaries()
+        model.hasOpenBoundaries(), bed
     );
 
     // What Time::writeTimeDict writes

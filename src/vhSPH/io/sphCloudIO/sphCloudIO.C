@@ -633,7 +633,8 @@ void Foam::sphCloudIO::writeCloud
     const labelUList& cells,
     const unsigned which,
     const scalar rhoW,
-    const bool openBoundaries
+    const bool openBoundaries,
+    const UList<scalar>& bed
 )
 {
     // The wall particles' field only when some rank has wall particles
@@ -673,6 +674,19 @@ void Foam::sphCloudIO::writeCloud
     if (rhoW > 0)
     {
         writeField("depth", cloud.density/rhoW);
+    }
+    if (rhoW > 0 && (which & sphCloud::written))
+    {
+        // the free surface eta = b + depth (63), b the bed at the particles
+        // (none given: a flat bed, b = 0)
+        const label n = cloud.size();
+        scalarField eta(n);
+        const bool flat = bed.size() != n;
+        for (label i = 0; i < n; ++i)
+        {
+            eta[i] = (flat ? 0 : bed[i]) + cloud.density[i]/rhoW;
+        }
+        writeField("eta", eta);
     }
 
     // Readers find the cloud through its geometry entry

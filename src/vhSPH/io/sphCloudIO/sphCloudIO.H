@@ -169,14 +169,18 @@ public:
             //- openBoundary only when openBoundaries, wallParticle only
             //- when some rank has wall particles), the positions with
             //- the cell of each particle, the depth rho/rhoW of shallow
-            //- water (rhoW > 0), and cloudProperties for readers
+            //- water (rhoW > 0) and, in a written state (which has
+            //- written), its free surface eta = b + depth (bed: b at the
+            //- particles; empty for a flat bed, b = 0), and cloudProperties
+            //- for readers
             void writeCloud
             (
                 const sphCloud& cloud,
                 const labelUList& cells,
                 const unsigned which,
                 const scalar rhoW,
-                const bool openBoundaries = false
+                const bool openBoundaries = false,
+                const UList<scalar>& bed = UList<scalar>()
             );
 
             //- A dictionary file below the time directory (e.g. "uniform")

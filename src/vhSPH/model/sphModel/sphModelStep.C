@@ -930,18 +930,6 @@ void Foam::sphModel::evaluateBed()
         bedElevation_.setSize(n);
         bed_->values(cloud_.position, n, bedElevation_, bedGradient_);
     }
-    if (eos_->isShallowWater())
-    {
-        // eta = b + depth, depth = rho/rhoW (63)
-        const scalar rhoW = eos_->referenceDensity();
-        scalarField& eta = cloud_.freeSurface;
-        const bool flat = bed_->flat();
-        #pragma omp parallel for schedule(static)
-        for (label i = 0; i < n; ++i)
-        {
-            eta[i] = (flat ? 0 : bedElevation_[i]) + cloud_.density[i]/rhoW;
-        }
-    }
 }
 
 
