@@ -478,7 +478,7 @@ void Foam::sphModel::buildLists()
                  || walls_.ghostsHeld
                     (
                         SubField<vector>(cloud_.position, nL),
-                        SubField<vector>(listReuse_.points(), nL),
+                        listReuse_.moves(SubList<point>(cloud_.position, nL))(),
                         ghosts_,
                         max(SubField<scalar>(searchRadius_, nL)),
                         listReuse_.maxBuildRadius()

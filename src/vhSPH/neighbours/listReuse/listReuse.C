@@ -21,6 +21,7 @@ Foam::listReuse::listReuse()
     points_(),
     radius_(),
     ids_(),
+    pointError_(0),
     valid_(false)
 {}
 
@@ -34,10 +35,49 @@ void Foam::listReuse::reset
     const labelUList& ids
 )
 {
-    points_.transfer(points);
-    radius_.transfer(buildRadius);
+    const label n = points.size();
+    points_.setSize(n);
+    radius_.setSize(n);
+    scalar maxAbs = 0;
+    #pragma omp parallel for schedule(static) reduction(max:maxAbs)
+    for (label p = 0; p < n; ++p)
+    {
+        const point& x = points[p];
+        points_[p] = floatPoint{float(x.x()), float(x.y()), float(x.z())};
+        maxAbs = max(maxAbs, cmptMax(cmptMag(x)));
+        // rounded down: the float radius is never above Rb
+        float r = float(buildRadius[p]);
+        if (scalar(r) > buildRadius[p])
+        {
+            r = std::nextafter(r, 0.0f);
+        }
+        radius_[p] = r;
+    }
+    // |x - float(x)| <= 2^-24 |x| a component (round to nearest), so
+    // within sqrt(3) 2^-24 max|x| < 2^-23 max|x|; (the smallest normal
+    // float as a floor for points at the origin)
+    pointError_ = std::ldexp(maxAbs, -23) + 1e-37;
+    points.clear();
+    buildRadius.clear();
     ids_ = ids;
     valid_ = true;
+}
+
+
+Foam::tmp<Foam::scalarField> Foam::listReuse::moves
+(
+    const UList<point>& x
+) const
+{
+    const label n = x.size();
+    tmp<scalarField> tm(new scalarField(n));
+    scalarField& m = tm.ref();
+    #pragma omp parallel for schedule(static)
+    for (label p = 0; p < n; ++p)
+    {
+        m[p] = mag(x[p] - buildPoint(p)) + pointError_;
+    }
+    return tm;
 }
 
 
@@ -47,8 +87,8 @@ void Foam::listReuse::renumber
     const labelUList& ids
 )
 {
-    const vectorField points(points_);
-    const scalarField radius(radius_);
+    const List<floatPoint> points(points_);
+    const List<float> radius(radius_);
     const label n = newToOld.size();
     #pragma omp parallel for schedule(static)
     for (label p = 0; p < n; ++p)
@@ -123,21 +163,21 @@ bool Foam::listReuse::covers
     #pragma omp parallel for schedule(static) reduction(max:maxMove2)
     for (label p = 0; p < n; ++p)
     {
-        maxMove2 = max(maxMove2, magSqr(x[p] - points_[p]));
+        maxMove2 = max(maxMove2, magSqr(x[p] - buildPoint(p)));
     }
     // (over the ranks: a particle of another rank, not in this one's halo
     // at the build, may have come into reach)
     reduce(maxMove2, maxOp<scalar>());
-    const scalar maxMove = std::sqrt(maxMove2);
+    const scalar maxMove = std::sqrt(maxMove2) + pointError_;
 
     // R_P + |u_P| + max |u| <= Rb_P at every point
     label nShort = 0;
     #pragma omp parallel for schedule(static) reduction(+:nShort)
     for (label p = 0; p < n; ++p)
     {
-        const scalar d = mag(x[p] - points_[p]);
+        const scalar d = mag(x[p] - buildPoint(p)) + pointError_;
         nShort +=
-            !((radius[p] + d + maxMove)*(1 + roundingAllowance) <= radius_[p]);
+            !((radius[p] + d + maxMove)*(1 + roundingAllowance) <= scalar(radius_[p]));
     }
     if (returnReduce(nShort, sumOp<label>()) == 0)
     {
@@ -173,15 +213,23 @@ bool Foam::listReuse::coversByRelativeMoves
     vector dLo(vector::uniform(GREAT)), dHi(vector::uniform(-GREAT));
     for (label p = 0; p < n; ++p)
     {
-        const vector d(x[p] - points_[p]);
+        const vector d(x[p] - buildPoint(p));
         dLo = min(dLo, d);
         dHi = max(dHi, d);
     }
-    const scalar maxRelative = mag(dHi - dLo);
+    // (the moves from the floats are within e of the moves: the relative
+    // ones within 2e, the distances between the floats within 2e of the
+    // distances)
+    const scalar e2 = 2*pointError_;
+    const scalar maxRelative = mag(dHi - dLo) + e2;
 
     // Cells of size max Rb over the points of the build (larger where they
     // would be many more than the points)
-    const boundBox bb(points_, false);
+    boundBox bb;
+    for (label p = 0; p < n; ++p)
+    {
+        bb.add(buildPoint(p));
+    }
     scalar S = max(maxBuildRadius(), VSMALL);
     label nc[3] = {1, 1, 1};
     for (label pass = 0; pass < 64; ++pass)
@@ -210,9 +258,10 @@ bool Foam::listReuse::coversByRelativeMoves
     for (label p = 0; p < n; ++p)
     {
         label ijk[3] = {0, 0, 0};
-        for (label k = 0; k < dim; ++k) ijk[k] = cellOf(points_[p][k], k);
+        const point x0(buildPoint(p));
+        for (label k = 0; k < dim; ++k) ijk[k] = cellOf(x0[k], k);
         const label c = ijk[0] + nc[0]*(ijk[1] + nc[1]*ijk[2]);
-        const vector d(x[p] - points_[p]);
+        const vector d(x[p] - x0);
         cLo[c] = min(cLo[c], d);
         cHi[c] = max(cHi[c], d);
     }
@@ -225,7 +274,7 @@ bool Foam::listReuse::coversByRelativeMoves
         {
             continue;
         }
-        const point& x0 = points_[p];
+        const point x0(buildPoint(p));
         const vector dP(x[p] - x0);
         const scalar Rp = radius[p];
         const scalar Rb = radius_[p];
@@ -259,8 +308,10 @@ bool Foam::listReuse::coversByRelativeMoves
                 const scalar g = max(max(cMin - x0[k], x0[k] - cMax), scalar(0));
                 g2 += g*g;
             }
-            const scalar need = (Rp + std::sqrt(w2))*(1 + roundingAllowance);
-            ok = need <= Rb || need*need*(1 + roundingAllowance) <= g2;
+            const scalar need =
+                (Rp + std::sqrt(w2) + e2)*(1 + roundingAllowance);
+            const scalar gap = max(std::sqrt(g2) - e2, scalar(0));
+            ok = need <= Rb || need*need*(1 + roundingAllowance) <= gap*gap;
         }
         nShort += !ok;
     }
@@ -270,13 +321,18 @@ bool Foam::listReuse::coversByRelativeMoves
 
 Foam::scalar Foam::listReuse::maxBuildRadius() const
 {
-    return radius_.size() ? max(radius_) : 0;
+    float r = 0;
+    for (const float rb : radius_)
+    {
+        r = std::max(r, rb);
+    }
+    return r;
 }
 
 
 size_t Foam::listReuse::byteSize() const
 {
-    return points_.size()*sizeof(point) + radius_.size()*sizeof(scalar)
+    return points_.size()*sizeof(floatPoint) + radius_.size()*sizeof(float)
         + ids_.size()*sizeof(label);
 }
 

@@ -38,6 +38,14 @@ Description
     The points must be the same (the particles' ids in the same order, the
     same ghosts); cover() says no when they are not.
 
+    The build's points and radii are kept in single precision (16 bytes a
+    point fewer): each point within e = 2^-23 max|x| of its float (per
+    component 2^-24 max|x|, in at most three), each Rb rounded down.  The
+    tests above take e into every move (a move is at most |x - x0f| + e, a
+    relative move at most 2e more, a distance to a cell at least 2e less),
+    so they say yes only where the double-precision tests would, and the
+    lists, and every result, are unchanged.
+
 SourceFiles
     listReuse.C
 
@@ -63,10 +71,20 @@ class listReuse
 {
     // Private Data
 
-        //- The points at the build, their build radii, the particles' ids
-        vectorField points_;
-        scalarField radius_;
+        //- A point of the build in single precision
+        struct floatPoint
+        {
+            float x, y, z;
+        };
+
+        //- The points at the build, their build radii (rounded down), the
+        //- particles' ids
+        List<floatPoint> points_;
+        List<float> radius_;
         labelList ids_;
+
+        //- The largest distance of a point from its float
+        scalar pointError_;
 
         //- Whether there is a build
         bool valid_;
@@ -155,11 +173,22 @@ public:
         //- The largest build radius (max Rb)
         scalar maxBuildRadius() const;
 
-        //- The points of the build
-        const vectorField& points() const
+        //- Point p of the build (within pointError() of it)
+        point buildPoint(const label p) const
         {
-            return points_;
+            const floatPoint& f = points_[p];
+            return point(f.x, f.y, f.z);
         }
+
+        //- The largest distance of a point of the build from buildPoint()
+        scalar pointError() const
+        {
+            return pointError_;
+        }
+
+        //- An upper bound on the move of the first x.size() points since
+        //- the build (x their positions now)
+        tmp<scalarField> moves(const UList<point>& x) const;
 
         //- Memory held [bytes]
         size_t byteSize() const;

@@ -445,7 +445,7 @@ void Foam::sphWalls::moveGhosts
 bool Foam::sphWalls::ghostsHeld
 (
     const vectorField& x,
-    const vectorField& x0,
+    const UList<scalar>& move,
     const sphGhosts& ghosts,
     const scalar reach,
     const scalar buildReach
@@ -464,8 +464,7 @@ bool Foam::sphWalls::ghostsHeld
     {
         // (the wall distances are 1-Lipschitz: a particle moved by d is
         // within d of its distance then)
-        const scalar move = mag(x[i] - x0[i]);
-        if ((reach + move)*(1 + 1e-9) <= buildReach)
+        if ((reach + move[i])*(1 + 1e-9) <= buildReach)
         {
             continue;
         }

@@ -192,15 +192,16 @@ public:
         void moveGhosts(const vectorField& x, sphGhosts& ghosts) const;
 
         //- Whether the ghosts that buildGhosts made with the largest reach
-        //- buildReach, the particles then at x0, hold every ghost it would
-        //- make now (particles at x, largest reach reach).  A particle
+        //- buildReach, hold every ghost it would make now (particles at x,
+        //- largest reach reach; move: a bound on each one's move since the
+        //- ghosts were made).  A particle
         //- that moved by less than buildReach - reach is as far from a wall
         //- it had no ghost of as then, beyond reach; the others are tested
         //- (within reach of one wall: its ghost is there; of two: no)
         bool ghostsHeld
         (
             const vectorField& x,
-            const vectorField& x0,
+            const UList<scalar>& move,
             const sphGhosts& ghosts,
             const scalar reach,
             const scalar buildReach
