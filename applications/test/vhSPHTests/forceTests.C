@@ -410,6 +410,46 @@ TEST_CASE("kept lists said to cover by relative moves equal a fresh build", "[ne
 }
 
 
+TEST_CASE("the lists' build record keeps its precision far from the origin", "[neighbours][lists]")
+{
+    // A DEM's coordinates (UTM: 5e5 and 5e6 m) and a domain of about a
+    // metre: the record's single-precision points are relative to their
+    // centre, so a uniform move of 0.099 R (the skin 0.2 allows 0.1 R: R +
+    // 2 moves <= 1.2 R) is still covered and 0.101 R is not; from the
+    // origin, a float of 5e6 m is 0.5 m off, and nothing would be covered
+    Random rnd(11);
+    const label n = 400;
+    const vector offset(5e5, 5e6, 0);
+    vectorField x0(n, Zero);
+    scalarField R(n, 0.03);
+    labelList ids(n);
+    for (label i = 0; i < n; ++i)
+    {
+        x0[i] = offset + vector(rnd.sample01<scalar>(), rnd.sample01<scalar>(), 0);
+        ids[i] = i;
+    }
+    listReuse reuse;
+    {
+        vectorField p(x0);
+        scalarField r(1.2*R);
+        reuse.reset(p, r, ids);
+    }
+    INFO("point error " << reuse.pointError() << " m");
+    CHECK(reuse.pointError() < 1e-6);
+    scalar worst = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        worst = max(worst, mag(reuse.buildPoint(i) - x0[i]));
+    }
+    CHECK(worst <= reuse.pointError());
+    const vector dir(0.6, 0.8, 0);
+    const vectorField xIn(x0 + 0.099*0.03*dir);
+    const vectorField xOut(x0 + 0.101*0.03*dir);
+    CHECK(reuse.covers(xIn, R, ids));
+    CHECK_FALSE(reuse.covers(xOut, R, ids));
+}
+
+
 TEST_CASE("lists for the points from firstListed on equal those of the full build", "[neighbours]")
 {
     Random rnd(7);

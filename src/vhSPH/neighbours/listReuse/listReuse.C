@@ -21,6 +21,7 @@ Foam::listReuse::listReuse()
     points_(),
     radius_(),
     ids_(),
+    origin_(point::zero),
     pointError_(0),
     valid_(false)
 {}
@@ -38,13 +39,16 @@ void Foam::listReuse::reset
     const label n = points.size();
     points_.setSize(n);
     radius_.setSize(n);
-    scalar maxAbs = 0;
-    #pragma omp parallel for schedule(static) reduction(max:maxAbs)
+    const boundBox bb(points, false);
+    origin_ = n ? bb.centre() : point::zero;
+    const scalar maxAbs = n ? cmptMax(max(cmptMag(bb.min()), cmptMag(bb.max()))) : 0;
+    scalar maxRel = 0;
+    #pragma omp parallel for schedule(static) reduction(max:maxRel)
     for (label p = 0; p < n; ++p)
     {
-        const point& x = points[p];
-        points_[p] = floatPoint{float(x.x()), float(x.y()), float(x.z())};
-        maxAbs = max(maxAbs, cmptMax(cmptMag(x)));
+        const vector d(points[p] - origin_);
+        points_[p] = floatPoint{float(d.x()), float(d.y()), float(d.z())};
+        maxRel = max(maxRel, cmptMax(cmptMag(d)));
         // rounded down: the float radius is never above Rb
         float r = float(buildRadius[p]);
         if (scalar(r) > buildRadius[p])
@@ -53,10 +57,12 @@ void Foam::listReuse::reset
         }
         radius_[p] = r;
     }
-    // |x - float(x)| <= 2^-24 |x| a component (round to nearest), so
-    // within sqrt(3) 2^-24 max|x| < 2^-23 max|x|; (the smallest normal
-    // float as a floor for points at the origin)
-    pointError_ = std::ldexp(maxAbs, -23) + 1e-37;
+    // |d - float(d)| <= 2^-24 |d| a component (round to nearest), so
+    // within sqrt(3) 2^-24 max|d| < 2^-23 max|d|; the double roundings of
+    // x - c and of c + float(d) within 2^-52 max|x| a component each (2^-49
+    // covers both, in three components); a floor for points all at c
+    pointError_ =
+        std::ldexp(maxRel, -23) + std::ldexp(maxAbs, -49) + 1e-300;
     points.clear();
     buildRadius.clear();
     ids_ = ids;

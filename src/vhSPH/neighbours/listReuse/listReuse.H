@@ -39,8 +39,11 @@ Description
     same ghosts); cover() says no when they are not.
 
     The build's points and radii are kept in single precision (16 bytes a
-    point fewer): each point within e = 2^-23 max|x| of its float (per
-    component 2^-24 max|x|, in at most three), each Rb rounded down.  The
+    point fewer), the points relative to the centre c of their box (so that
+    coordinates far from the origin, as a DEM's UTM ones, keep the
+    precision of the domain's size): each point within e = 2^-23 max|x - c|
+    (per component 2^-24 max|x - c|, in at most three; with the double
+    roundings of x - c and back) of its float, each Rb rounded down.  The
     tests above take e into every move (a move is at most |x - x0f| + e, a
     relative move at most 2e more, a distance to a cell at least 2e less),
     so they say yes only where the double-precision tests would, and the
@@ -82,6 +85,9 @@ class listReuse
         List<floatPoint> points_;
         List<float> radius_;
         labelList ids_;
+
+        //- The centre of the build's points (the floats are relative to it)
+        point origin_;
 
         //- The largest distance of a point from its float
         scalar pointError_;
@@ -177,7 +183,7 @@ public:
         point buildPoint(const label p) const
         {
             const floatPoint& f = points_[p];
-            return point(f.x, f.y, f.z);
+            return origin_ + vector(f.x, f.y, f.z);
         }
 
         //- The largest distance of a point of the build from buildPoint()
