@@ -340,10 +340,11 @@ Foam::scalar Foam::sphRunChecks::bytesPerParticle(const sphModel& model)
     // these), and the build's points, radii, ids and moves (96 bytes a
     // particle, measured with the 2-D wet dam of 1e6 particles at skin 0.2:
     // the peak 715 bytes a particle against 492 without this term, when
-    // the neighbours were also held apart)
+    // the neighbours were also held apart; 80 since the build's points and
+    // radii are kept in single precision, listReuse)
     const scalar skin = model.keptListSkin();
     const scalar lists =
-        skin > 0 ? sizeof(label)*nbrs*pow(1 + skin, dim) + 96 : sizeof(label)*nbrs;
+        skin > 0 ? sizeof(label)*nbrs*pow(1 + skin, dim) + 80 : sizeof(label)*nbrs;
 
     return sphCloud::bytesPerParticle() + lists + other;
 }
