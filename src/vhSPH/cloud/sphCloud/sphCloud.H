@@ -57,7 +57,6 @@ public:
         geometry = 32,
         haloSearch = 64,
         haloForces = 128,
-        shallowWater = 256,
         openBoundary = 512,
         wallParticle = 1024
     };

@@ -26,7 +26,6 @@ Description
       haloSearch  sent to the ranks whose particles are within reach, before
                 the density solve (the search and the density sums)
       haloForces  sent to them after it (the forces; p and c follow from rho)
-      shallowWater  written only for the shallow-water equations
       openBoundary  written only when the case has open boundaries
       wallParticle  written only when the cloud has wall particles
 

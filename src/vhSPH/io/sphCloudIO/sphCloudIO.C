@@ -649,11 +649,9 @@ void Foam::sphCloudIO::writeCloud
     (
         [&](const sphCloud::fieldInfo& info, const auto& fld)
         {
-            // (the free surface and the like: shallow water only)
             if
             (
                 !info.has(which)
-             || (info.has(sphCloud::shallowWater) && !(rhoW > 0))
              || (info.has(sphCloud::openBoundary) && !openBoundaries)
              || (info.has(sphCloud::wallParticle) && !wallParticles)
             )
@@ -680,8 +678,14 @@ void Foam::sphCloudIO::writeCloud
         // the free surface eta = b + depth (63), b the bed at the particles
         // (none given: a flat bed, b = 0)
         const label n = cloud.size();
+        const bool flat = bed.empty();
+        if (!flat && bed.size() != n)
+        {
+            FatalErrorInFunction
+                << "The bed at " << bed.size() << " points for a cloud of "
+                << n << " particles" << exit(FatalError);
+        }
         scalarField eta(n);
-        const bool flat = bed.size() != n;
         for (label i = 0; i < n; ++i)
         {
             eta[i] = (flat ? 0 : bed[i]) + cloud.density[i]/rhoW;

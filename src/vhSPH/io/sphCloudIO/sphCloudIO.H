@@ -165,8 +165,8 @@ public:
 
             //- The cloud: the fields of the registry that have the flag
             //- which (sphCloud::written, or initial for an initial cloud;
-            //- those flagged shallowWater only when rhoW > 0, those flagged
-            //- openBoundary only when openBoundaries, wallParticle only
+            //- those flagged openBoundary only when openBoundaries,
+            //- wallParticle only
             //- when some rank has wall particles), the positions with
             //- the cell of each particle, the depth rho/rhoW of shallow
             //- water (rhoW > 0) and, in a written state (which has

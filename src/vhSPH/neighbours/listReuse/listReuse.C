@@ -81,7 +81,7 @@ Foam::tmp<Foam::scalarField> Foam::listReuse::moves
     #pragma omp parallel for schedule(static)
     for (label p = 0; p < n; ++p)
     {
-        m[p] = mag(x[p] - buildPoint(p)) + pointError_;
+        m[p] = moveBound(x[p], p);
     }
     return tm;
 }
@@ -181,7 +181,7 @@ bool Foam::listReuse::covers
     #pragma omp parallel for schedule(static) reduction(+:nShort)
     for (label p = 0; p < n; ++p)
     {
-        const scalar d = mag(x[p] - buildPoint(p)) + pointError_;
+        const scalar d = moveBound(x[p], p);
         nShort +=
             !((radius[p] + d + maxMove)*(1 + roundingAllowance) <= scalar(radius_[p]));
     }

@@ -192,6 +192,13 @@ public:
             return pointError_;
         }
 
+        //- An upper bound on the move of point p since the build (x: where
+        //- it is now)
+        scalar moveBound(const point& x, const label p) const
+        {
+            return mag(x - buildPoint(p)) + pointError_;
+        }
+
         //- An upper bound on the move of the first x.size() points since
         //- the build (x their positions now)
         tmp<scalarField> moves(const UList<point>& x) const;
