@@ -1,6 +1,7 @@
 #!/bin/bash
-# Bed elevation, fast variants of lakeAtRest and thackerBasin: the 1-D bump
-# and step relaxed to rest and run for 5 s, the 2-D hill at dx = 0.2 for
+# Bed elevation, fast variants of lakeAtRest and thackerBasin: the 1-D bump,
+# step and smoothed step relaxed to rest and run for 5 s (the smoothed
+# step's eta converging at order 2 with dx, the sharp step's not), the 2-D hill at dx = 0.2 for
 # 5 s (max |u|/sqrt(g d), max |eta - eta0|/d against bars), Thacker's lens
 # for one period (depth L1, shoreline, centre, energy drift), massIterations
 # (the density solution reproduces the prescribed depth); the still lake
@@ -11,23 +12,57 @@
 
 tut="$VHSPH_TOP/tutorials/shallowWater"
 lake="$runDir/shallowWater/lakeAtRest"
-for c in bump step hill
+for c in bump step stepSmoothed hill
 do
     newCase shallowWater/lakeAtRest/$c "$lake/$c"
-    /usr/bin/python3 "$tut/lakeAtRest/makeBed.py" "$lake/$c" $c
+    /usr/bin/python3 "$tut/lakeAtRest/makeBed.py" "$lake/$c" ${c%Smoothed}
 done
 cp "$tut"/lakeAtRest/*.py "$lake/"
 setEntry "$lake/bump/system/controlDict" endTime 5
 setEntry "$lake/step/system/controlDict" endTime 5
+setEntry "$lake/stepSmoothed/system/controlDict" endTime 5
 setEntry "$lake/hill/system/sphSetParticlesDict" dx 0.2
 setEntry "$lake/hill/system/controlDict" endTime 5
-for c in bump step hill
+for c in bump step stepSmoothed hill
 do
     solve "$lake/$c" || exit 1
 done
 grep -q "(converged)" "$lake/bump/log.sphSetParticles" \
     && pass "the bump's relaxation converges" || fail "the bump's relaxation does not converge"
-/usr/bin/python3 "$lake/validate.py" --dir "$lake" bump step
+/usr/bin/python3 "$lake/validate.py" --dir "$lake" bump step stepSmoothed
+
+# A smoothed bed step is balanced to O(h^2): eta at dx 0.05 and 0.025 (2 s)
+# falls by more than 3 (1.59e-3, 4.3e-4 measured: order 1.9), where the
+# sharp step's stays (0.175, 0.165)
+conv="$runDir/stepConvergence"
+for c in stepSmoothed step
+do
+    for dx in 0.05 0.025
+    do
+        d="$conv/$c-$dx/lake"
+        newCase shallowWater/lakeAtRest/$c "$d/$c"
+        /usr/bin/python3 "$tut/lakeAtRest/makeBed.py" "$d/$c" step
+        cp "$tut"/lakeAtRest/*.py "$d/"
+        setEntry "$d/$c/system/controlDict" endTime 2
+        setEntry "$d/$c/system/sphSetParticlesDict" dx $dx
+        solve "$d/$c" && /usr/bin/python3 "$d/validate.py" --dir "$d" $c > "$d/log.validate" 2>&1
+    done
+done
+/usr/bin/python3 - "$conv" <<'PY'
+import json, math, sys
+e = {}
+for c in ("stepSmoothed", "step"):
+    for dx in ("0.05", "0.025"):
+        try:
+            e[c, dx] = json.load(open("%s/%s-%s/lake/validation.json" % (sys.argv[1], c, dx)))[c]["max_eta"]
+        except (OSError, KeyError, ValueError):
+            e[c, dx] = float("nan")
+for c, want in (("stepSmoothed", True), ("step", False)):
+    r = e[c, "0.05"]/e[c, "0.025"]
+    ok = (r > 3) == want if math.isfinite(r) else False
+    print("%s 15-bed: %s, max |eta - eta0|/d at dx 0.05 and 0.025 (2 s): %.3e, %.3e, ratio %.2f (%s 3)"
+          % ("PASS" if ok else "FAIL", c, e[c, "0.05"], e[c, "0.025"], r, "above" if want else "not above"))
+PY
 # the hill at dx = 0.2: its own bars (the tutorial's dx = 0.1 halves eta)
 /usr/bin/python3 "$lake/validate.py" --dir "$lake" hill > "$lake/log.hill" 2>&1
 /usr/bin/python3 - "$lake" <<'PY'

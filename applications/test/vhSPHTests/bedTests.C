@@ -9,7 +9,8 @@ Description
     (its gradient at order 2) on a smooth bed; its gradient is the
     derivative of its values and continuous across the cells; the ESRI
     grid (corner and centre), the x y b point list and a triangulated
-    surface of the same nodes give the same bed; the forces with a bed are
+    surface of the same nodes give the same bed; the smoothing filter keeps
+    planes and turns a step into the error function; the forces with a bed are
     the exact gradient of the energy, internal plus the bed's potential
     sum m g b (central differences, 1-D and 2-D, variable and constant h,
     with a mirror wall); the energy budget closes with the drift second
@@ -405,6 +406,103 @@ TEST_CASE("ESRI grids, point lists and surfaces of the same nodes give the same 
     CHECK(worst[1] < 1e-14);
     CHECK(worst[2] < 1e-14);
     CHECK(worst[3] < 1e-7);     // STL: single precision
+    rmDir(dir);
+}
+
+
+TEST_CASE("a smoothed bed: the Gaussian filter keeps planes, turns a step into the error function, is read from the bed dictionary", "[bed]")
+{
+    // A step of H between the nodes x = 0 and 0.01 (midway 0.005), spacing
+    // 0.01 from -1 to 1, 5 rows; a plane on the same nodes
+    const scalar d = 0.01, H = 0.2, sigma = 0.1, x0 = -1, y0 = 0;
+    const label nx = 201, ny = 5;
+    const bedFunction step = [&](scalar x, scalar) { return x > 0.001 ? H : 0.0; };
+    const bedFunction plane = [](scalar x, scalar y) { return 0.3 + 0.05*x - 0.02*y; };
+    const bedGrid stepGrid(gridOf(step, x0, y0, d, nx, ny).smoothed(sigma));
+    const bedGrid planeGrid(gridOf(plane, x0, y0, d, nx, ny).smoothed(sigma));
+    const bedGrid same(gridOf(plane, x0, y0, d, nx, ny).smoothed(0.001*d));
+
+    scalar stepErr = 0, planeErr = 0, sameErr = 0, lo = VGREAT, hi = -VGREAT;
+    for (label i = 0; i < nx; ++i)
+    {
+        const scalar x = x0 + i*d;
+        const point p(x, 0.02, 0);
+        const scalar b = stepGrid.value(p);
+        lo = min(lo, b);
+        hi = max(hi, b);
+        // the filter of a step is the error function (the sum is the
+        // midpoint rule of the convolution; cut at 4 sigma and normalised
+        // again: 1.2e-4 H)
+        stepErr = max
+        (
+            stepErr,
+            mag(b - 0.5*H*(1 + std::erf((x - 0.5*d)/(std::sqrt(2.0)*sigma))))
+        );
+        // a plane is kept where the filter does not reach an edge in x; in
+        // y (5 rows, the edge rows repeated) on the middle row only
+        if (mag(x) < 1 - 4*sigma - d)
+        {
+            planeErr = max(planeErr, mag(planeGrid.value(p) - (0.3 + 0.05*x - 0.02*0.02)));
+        }
+        sameErr = max(sameErr, mag(same.value(p) - plane(x, 0.02)));
+    }
+    WARN("smoothed step: max |b - erf profile| " << stepErr/H << " H, in ["
+        << lo << ", " << hi << "]; plane kept to " << planeErr
+        << "; sigma 1e-3 d: unchanged to " << sameErr);
+    CHECK(stepErr < 2e-4*H);
+    CHECK(lo >= 0);
+    CHECK(hi <= H*(1 + 1e-14));
+    CHECK(planeErr < 1e-14);
+    CHECK(sameErr < 1e-14);
+
+    // Along x only, a plane in x is kept to round-off
+    const bedFunction ramp = [](scalar x, scalar) { return 0.3 + 0.05*x; };
+    const bedGrid rampGrid(gridOf(ramp, x0, y0, d, nx, ny).smoothed(sigma));
+    scalar rampErr = 0;
+    for (label i = 0; i < nx; ++i)
+    {
+        const scalar x = x0 + i*d;
+        if (mag(x) < 1 - 4*sigma - d)
+        {
+            rampErr = max(rampErr, mag(rampGrid.value(point(x, 0.013, 0)) - ramp(x, 0)));
+        }
+    }
+    CHECK(rampErr < 1e-14);
+
+    // From the bed dictionary: the raster's nodes filtered as above
+    const fileName dir(testDir());
+    writeEsri(dir/"step.asc", step, nx, ny, x0, y0, d, false);
+    const boundBox domain(point(x0, y0, -1), point(-x0, y0 + (ny - 1)*d, 1));
+    const dictionary props
+    (
+        makeDict("bed { type raster; file \"" + dir + "/step.asc\"; smoothing 0.1; }")
+    );
+    autoPtr<sphBed> bed(sphBed::New(props, 2, domain));
+    INFO(bed->description().c_str());
+    List<point> pts(50);
+    forAll(pts, k) pts[k] = point(-0.5 + 0.02*k + 0.0037, 0.011, 0);
+    scalarField b(pts.size());
+    bed->values(pts, pts.size(), b);
+    scalar fileErr = 0;
+    forAll(pts, k) fileErr = max(fileErr, mag(b[k] - stepGrid.value(pts[k])));
+    CHECK(fileErr < 1e-14);
+
+    // a negative smoothing, or one for a plane bed, is fatal
+    CHECK_THROWS
+    (
+        sphBed::New
+        (
+            makeDict("bed { type raster; file \"" + dir + "/step.asc\"; smoothing -0.1; }"),
+            2, domain
+        )
+    );
+    CHECK_THROWS
+    (
+        sphBed::New
+        (
+            makeDict("bed { type plane; gradient (0.1 0 0); smoothing 0.1; }"), 2, domain
+        )
+    );
     rmDir(dir);
 }
 

@@ -5,7 +5,8 @@
 
 The cases (sub-folders of DIR, default this one; those present are
 measured): bump (1-D, b = max(0, 0.2 - 0.05 (x - 10)^2) on [0, 25]), step
-(1-D, b = 0.2 beyond x = 12.5) and hill (2-D, a submerged Gaussian hill,
+(1-D, b = 0.2 beyond x = 12.5), stepSmoothed (the step, the bed smoothed
+by a Gaussian of sigma 0.2 m: bed.smoothing) and hill (2-D, a submerged Gaussian hill,
 periodic), each with eta0 = 0.5 m and walls (mirrors) at the ends of the 1-D
 lakes; CASE/lattice/, when there, is the same case started from the
 lattice, without the relaxation of sphSetParticles.  At every written time
@@ -35,7 +36,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import vhsphcase  # noqa: E402
 
 G = 9.81
-ETA0 = {"bump": 0.5, "step": 0.5, "hill": 0.5, "okushiri": 0.13535}
+ETA0 = {"bump": 0.5, "step": 0.5, "stepSmoothed": 0.5, "hill": 0.5, "okushiri": 0.13535}
 SHORE = 0.03
 EARLY = 5.0
 
@@ -43,6 +44,9 @@ EARLY = 5.0
 BARS = {
     "bump": {"speed": 3.5e-4, "eta": 1.6e-3},
     "step": {"speed": 5e-4, "eta": 0.27, "etaAway": 1.4e-2},
+    # the step smoothed over sigma = 0.2 m (bed.smoothing): eta 1.59e-3, speed
+    # 8.8e-5 over 10 s; at dx 0.025 4.3e-4 and 0.0125 1.1e-4 (order 2)
+    "stepSmoothed": {"speed": 2e-4, "eta": 2.4e-3},
     "hill": {"speed": 1.2e-4, "eta": 1.6e-3},
     # measured at dx 0.04 (relaxed 100 s, quenched): 3.2e-2, 9.9e-2 (the
     # islands' shores), deep 3.2e-3 and 2.4e-2 (the bed step at x = 1.98),
@@ -115,7 +119,7 @@ def main():
     ap.add_argument("--dir", default=os.path.dirname(os.path.abspath(__file__)))
     ap.add_argument("--assert", dest="check", action="store_true")
     ap.add_argument("--plots", action="store_true")
-    ap.add_argument("cases", nargs="*", default=["bump", "step", "hill", "okushiri"])
+    ap.add_argument("cases", nargs="*", default=["bump", "step", "stepSmoothed", "hill", "okushiri"])
     a = ap.parse_args()
 
     res, checks = {}, []

@@ -99,6 +99,72 @@ Foam::bedGrid::bedGrid
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+Foam::bedGrid Foam::bedGrid::smoothed(const scalar sigma) const
+{
+    const label stride = nx_ + 2;
+    scalarField values(nx_*ny_);
+    for (label j = 0; j < ny_; ++j)
+    {
+        for (label i = 0; i < nx_; ++i)
+        {
+            values[i + j*nx_] = padded_[(i + 1) + (j + 1)*stride];
+        }
+    }
+
+    // One direction: node i + k*step of a line of n, clamped to the line
+    auto smoothAlong = [&](const scalar d, const label n, const label step,
+                           const label nLines, const label lineStep)
+    {
+        if (n < 2 || !(sigma > 0.01*d) || d >= VGREAT) return;
+        const label kMax = label(std::ceil(4*sigma/d));
+        scalarList w(kMax + 1);
+        scalar wSum = 0;
+        for (label k = 0; k <= kMax; ++k)
+        {
+            w[k] = std::exp(-0.5*sqr(k*d/sigma));
+            wSum += (k ? 2 : 1)*w[k];
+        }
+        scalarList line(n);
+        for (label l = 0; l < nLines; ++l)
+        {
+            scalar* f = values.data() + l*lineStep;
+            for (label i = 0; i < n; ++i) line[i] = f[i*step];
+            for (label i = 0; i < n; ++i)
+            {
+                scalar s = w[0]*line[i];
+                for (label k = 1; k <= kMax; ++k)
+                {
+                    s += w[k]*(line[max(i - k, label(0))] + line[min(i + k, n - 1)]);
+                }
+                f[i*step] = s/wSum;
+            }
+        }
+    };
+    smoothAlong(dx_, nx_, 1, ny_, nx_);
+    smoothAlong(dy_, ny_, nx_, nx_, 1);
+
+    // A direction of one node (doubled in the padded grid) stays one
+    const label nxOut = dx_ < VGREAT ? nx_ : 1;
+    const label nyOut = dy_ < VGREAT ? ny_ : 1;
+    scalarField out(nxOut*nyOut);
+    for (label j = 0; j < nyOut; ++j)
+    {
+        for (label i = 0; i < nxOut; ++i)
+        {
+            out[i + j*nxOut] = values[i + j*nx_];
+        }
+    }
+    return bedGrid
+    (
+        x0_, y0_,
+        nxOut > 1 ? dx_ : 1, nyOut > 1 ? dy_ : 1,
+        nxOut, nyOut,
+        out,
+        coverage_
+    );
+}
+
+
 Foam::scalar Foam::bedGrid::minValue() const
 {
     scalar m = VGREAT;

@@ -126,6 +126,14 @@ public:
         scalar dx() const { return dx_; }
         scalar dy() const { return dy_; }
 
+        //- The grid with its nodes smoothed by a Gaussian of standard
+        //- deviation sigma (a length):
+        //-     b~_i = sum_k w_k b_{i+k} / sum_k w_k,  w_k = exp(-(k d)^2/(2 sigma^2)),
+        //- |k| <= 4 sigma/d, separable (along x, then y), the edge node
+        //- repeated beyond the edges.  A direction of one node, or sigma
+        //- below a hundredth of its spacing, is left as it is
+        bedGrid smoothed(const scalar sigma) const;
+
         //- The smallest and largest node value
         scalar minValue() const;
         scalar maxValue() const;

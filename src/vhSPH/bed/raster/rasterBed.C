@@ -49,9 +49,13 @@ Foam::rasterBed::rasterBed
     sphBed(dict, dim),
     file_(),
     format_(),
+    smoothing_(0),
     grid_()
 {
-    sphDict::checkKeywords(dict, {"type", "file", "format", "scale", "offset"});
+    sphDict::checkKeywords
+    (
+        dict, {"type", "file", "format", "scale", "offset", "smoothing"}
+    );
     file_ = caseFile("file");
     const word guess(formatOf(file_));
     if (guess.empty() && !dict.found("format", keyType::LITERAL))
@@ -80,6 +84,13 @@ Foam::rasterBed::rasterBed
         format_ == "esriAscii"
       ? readEsriAscii(scale, offset)
       : readPointList(scale, offset);
+
+    smoothing_ = dict.getOrDefault<scalar>("smoothing", 0);
+    if (smoothing_ != 0)
+    {
+        smoothing_ = sphDict::getNonNegative(dict, "smoothing");
+        grid_ = grid_.smoothed(smoothing_);
+    }
 }
 
 
@@ -133,7 +144,12 @@ Foam::string Foam::rasterBed::description() const
     os  << "raster " << file_ << " (" << format_ << "), " << grid_.nx()
         << " x " << grid_.ny() << " nodes, spacing " << grid_.dx() << " x "
         << grid_.dy() << ", b in [" << grid_.minValue() << ", "
-        << grid_.maxValue() << "], bicubic Catmull-Rom";
+        << grid_.maxValue() << "]";
+    if (smoothing_ > 0)
+    {
+        os  << " (smoothed by a Gaussian of sigma " << smoothing_ << ")";
+    }
+    os  << ", bicubic Catmull-Rom";
     return os.str();
 }
 

@@ -26,8 +26,17 @@ Description
                                          //  .xyz .txt .dat .csv xyz]
             scale   1;                   // b = scale value + offset [1]
             offset  0;                   // [0]
+            smoothing 0;                 // sigma of a Gaussian filter of the
+                                         // nodes, a length [0: none]
         }
     \endverbatim
+    smoothing filters the nodes (bedGrid::smoothed) before they are
+    interpolated: a bed step or slope break sharper than the kernel (2h)
+    cannot be balanced by the SPH pressure of a lake at rest, one smoothed
+    over about h can (README, lakeAtRest).  The bed the model sees, its
+    force, its potential energy and the eta written are those of the
+    smoothed bed.
+
     Every rank reads the file.  A missing value (NODATA), a header entry
     missing, unknown or out of range, a value that is not a number, a count
     that does not match the header, a point off the grid, twice or missing,
@@ -64,6 +73,9 @@ class rasterBed
         //- The file and its format
         fileName file_;
         word format_;
+
+        //- Standard deviation of the Gaussian filter of the nodes (0: none)
+        scalar smoothing_;
 
         //- The interpolant
         bedGrid grid_;

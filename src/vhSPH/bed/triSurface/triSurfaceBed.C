@@ -30,10 +30,17 @@ Foam::triSurfaceBed::triSurfaceBed
     sphBed(dict, dim),
     file_(caseFile("file", fileName("constant")/"triSurface")),
     nTriangles_(0),
+    smoothing_(0),
     grid_()
 {
-    sphDict::checkKeywords(dict, {"type", "file", "cellSize"});
+    sphDict::checkKeywords(dict, {"type", "file", "cellSize", "smoothing"});
     grid_ = sample(domain, sphDict::getPositive(dict, "cellSize"));
+    smoothing_ = dict.getOrDefault<scalar>("smoothing", 0);
+    if (smoothing_ != 0)
+    {
+        smoothing_ = sphDict::getNonNegative(dict, "smoothing");
+        grid_ = grid_.smoothed(smoothing_);
+    }
 }
 
 
@@ -201,8 +208,12 @@ Foam::string Foam::triSurfaceBed::description() const
     os  << "triSurface " << file_ << " (" << nTriangles_ << " triangles),"
         << " sampled on " << grid_.nx() << " x " << grid_.ny() << " nodes,"
         << " spacing " << grid_.dx() << " x " << grid_.dy() << ", b in ["
-        << grid_.minValue() << ", " << grid_.maxValue() << "], bicubic"
-        << " Catmull-Rom";
+        << grid_.minValue() << ", " << grid_.maxValue() << "]";
+    if (smoothing_ > 0)
+    {
+        os  << " (smoothed by a Gaussian of sigma " << smoothing_ << ")";
+    }
+    os  << ", bicubic Catmull-Rom";
     return os.str();
 }
 

@@ -20,8 +20,11 @@ Description
             type        triSurface;
             file        "bed.stl";      // in constant/triSurface (or a path)
             cellSize    0.01;           // sampling spacing (well below h)
+            smoothing   0;              // sigma of a Gaussian filter of the
+                                        // nodes, a length [0: none]
         }
     \endverbatim
+    smoothing filters the sampled nodes as for a raster bed (rasterBed).
     A node of the domain that no triangle lies over is fatal.
 
 SourceFiles
@@ -55,6 +58,9 @@ class triSurfaceBed
 
         //- Number of triangles read
         label nTriangles_;
+
+        //- Standard deviation of the Gaussian filter of the nodes (0: none)
+        scalar smoothing_;
 
         //- The sampled grid
         bedGrid grid_;
