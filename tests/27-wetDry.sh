@@ -81,6 +81,22 @@ ok=$(/usr/bin/python3 -c "print(int($eF < 8e-5 and $eH < 2.2e-5 and $eF > 3*$eH)
 msg="minH 0.04: energy drift $eF and $eH of the largest kinetic energy at maxCo 0.3 and 0.15 (bars 8e-5, 2.2e-5, ratio above 3: second order; without minH $eB)"
 [ "$ok" = 1 ] && pass "$msg" || fail "$msg"
 
+# 2b. The C1 floor (minHBlend 0.3): the same basin, the forces the exact
+# derivative of the energy with h = minH g(h(rho)/minH) (no jump of beta at
+# the floor): the spurious velocity below the bar of 1., the energy drift
+# second order in dt
+blend="$runDir/basin/minHBlend"
+blendHalf="$runDir/basin/minHBlendCo015"
+basin "$blend" "minH 0.04; minHBlend 0.3;" && (cd "$blend" && runApplication vhSPHFoam) \
+    || fail "minHBlend run (see $blend/log.*)"
+basin "$blendHalf" "minH 0.04; minHBlend 0.3;" && setEntry "$blendHalf/system/controlDict" maxCo 0.15 \
+    && (cd "$blendHalf" && runApplication vhSPHFoam) || fail "minHBlend run at maxCo 0.15 (see $blendHalf/log.*)"
+read svC l1C eC sC nC <<< "$(figures "$blend")"
+read svD l1D eD sD nD <<< "$(figures "$blendHalf")"
+ok=$(/usr/bin/python3 -c "print(int($svC < 0.32 and $l1C <= $l1B and $eC < 8e-5 and $eD < 2.2e-5 and $eC > 3*$eD and $nC > 0))")
+msg="minH 0.04, minHBlend 0.3: largest spurious velocity $svC s0 omega (bar 0.32), depth L1 $l1C (without minH $l1B), energy drift $eC and $eD at maxCo 0.3 and 0.15 (bars 8e-5, 2.2e-5, ratio above 3), $nC particles in or below the blend, $sC steps"
+[ "$ok" = 1 ] && pass "$msg" || fail "$msg"
+
 # 3. On 2 ranks: the serial run's answer
 p="$runDir/basin/minHParallel"
 rm -rf "$p"

@@ -345,6 +345,10 @@ badRun "sphProperties: density maxH -0.05" vhSPHFoam sphProperties maxH
 
 newMistake "$b1"; setEntry "$props" density/minH 0.05; setEntry "$props" density/maxH 0.02
 badRun "sphProperties: density minH 0.05 above maxH 0.02" vhSPHFoam sphProperties minH
+newMistake "$b1"; setEntry "$props" density/minHBlend 0.3
+badRun "sphProperties: density minHBlend 0.3 without minH" vhSPHFoam sphProperties minHBlend
+newMistake "$b1"; setEntry "$props" density/minH 0.02; setEntry "$props" density/minHBlend 1.5
+badRun "sphProperties: density minHBlend 1.5 (above 0.9)" vhSPHFoam sphProperties minHBlend
 
 newMistake "$b1"; setEntry "$props" density/minh 0.02
 badRun "sphProperties: density minh 0.02 (misspelt)" vhSPHFoam sphProperties minh

@@ -8,13 +8,15 @@ Description
     (eq. 41 with the wall force 42) against central differences of
     pi_int = sum m pi(rho) with converged densities, on perturbed lattices
     in 1-D and 2-D, variable and constant h, with and without a wall, and
-    with periodic sides.  And: neighbour lists against brute force, and the
+    with periodic sides, and with the C1 floor on h (minHBlend) where
+    particles are below, within and above its blend.  And: neighbour lists against brute force, and the
     constant-h density against the plain SPH sum.
 
 \*---------------------------------------------------------------------------*/
 
 #include "modelHelpers.H"
 #include "kernelShapes.H"
+#include "particleRelations.H"
 
 using namespace Foam;
 using namespace vhSPHTest;
@@ -170,6 +172,71 @@ TEST_CASE("forces are the exact gradient of the internal energy", "[forces]")
                     forceEnergyMismatch(tm, labelList({0, 5, 44, 99}), 1e-4*dx);
                 WARN("2-D " << kernel << " " << hMode << " circle: max |FD - T|/max|T| = " << err);
             }
+        }
+    }
+}
+
+
+TEST_CASE("with the C1 floor on h the forces stay the exact gradient, below, within and above its blend", "[forces][density]")
+{
+    // Masses from 0.1 to 1.9 times the lattice's: a light particle among
+    // heavy ones has h(rho) far below h0 = 0.13, a heavy one above it
+    const scalar dx = 0.1, minH = 0.13, blend = 0.3;
+    for (const word& kernel : {word("cubicSpline"), word("wendlandC2")})
+    {
+        SECTION(kernel)
+        {
+            testModel tm
+            (
+                "nDimensions 2; kernel " + kernel + "; smoothingLength variable;"
+                " hRatio 1.3; density { tolerance 1e-15; maxIterations 60; minH "
+              + Foam::name(minH) + "; minHBlend " + Foam::name(blend) + "; }"
+                " equationOfState { type shallowWater; rhoW 1000; }",
+                "left { type plane; point (0 0 0); normal (1 0 0); }",
+                vector(0, 0, -9.81)
+            );
+            fillLattice(tm.cloud(), 2, labelVector(10, 10, 1), dx, 1000, 0.15);
+            Random rnd(7);
+            for (scalar& m : tm.cloud().mass)
+            {
+                m *= 0.1 + 1.8*rnd.sample01<scalar>();
+            }
+            const scalar err =
+                forceEnergyMismatch
+                (
+                    tm, labelList({0, 5, 11, 23, 37, 44, 58, 62, 71, 86, 99}), 1e-5*dx
+                );
+
+            // h = minH g(h(rho)/minH) at every particle, and each part of g
+            // taken by some
+            tm().initialise();
+            const sphCloud& cloud = tm.cloud();
+            label below = 0, within = 0, above = 0;
+            scalar relationErr = 0, hLow = VGREAT;
+            for (label i = 0; i < cloud.nLocal(); ++i)
+            {
+                const scalar hRho = particleRelations::hFromDensity
+                (
+                    cloud.hConstant(i), cloud.density[i], 2
+                );
+                scalar slope;
+                const scalar hF = particleRelations::flooredH(hRho, minH, blend, slope);
+                relationErr = max(relationErr, mag(cloud.smoothingLength[i] - hF)/hF);
+                hLow = min(hLow, cloud.smoothingLength[i]);
+                const scalar s = hRho/minH;
+                below += s <= 1 - blend;
+                within += mag(s - 1) < blend;
+                above += s >= 1 + blend;
+            }
+            WARN("2-D " << kernel << ", minH " << minH << ", minHBlend " << blend
+                << ": max |FD - T|/max|T| = " << err << "; particles below, within,"
+                " above the blend " << below << ", " << within << ", " << above
+                << "; h off the relation by " << relationErr << ", smallest h " << hLow);
+            CHECK(below > 0);
+            CHECK(within > 5);
+            CHECK(above > 0);
+            CHECK(relationErr < 1e-12);
+            CHECK(hLow >= minH*(1 - 1e-12));
         }
     }
 }

@@ -51,6 +51,36 @@ inline scalar hFromDensity(const scalar C, const scalar rho, const label dim)
 }
 
 
+//- The floor hMin on h, C1 over a relative width w (0 < w < 1):
+//-     h = hMin g(s),  s = hRho/hMin,
+//-     g = s (s >= 1 + w),  1 + (s - 1 + w)^2/(4w) (|s - 1| < w),  1 (s <= 1 - w),
+//- with slope = dh/dhRho = g'(s) in [0, 1]; h >= max(hRho, hMin).  A NaN
+//- hRho gives a NaN h
+inline scalar flooredH
+(
+    const scalar hRho,
+    const scalar hMin,
+    const scalar w,
+    scalar& slope
+)
+{
+    const scalar s = hRho/hMin;
+    if (s >= 1 + w)
+    {
+        slope = 1;
+        return hRho;
+    }
+    if (s <= 1 - w)
+    {
+        slope = 0;
+        return hMin;
+    }
+    const scalar t = s - 1 + w;
+    slope = t/(2*w);
+    return hMin*(1 + t*t/(4*w));
+}
+
+
 //- The particle's spacing (m/rho)^(1/d), the side of the volume m/rho it
 //- stands for: h(rho) of eq. (9) with C = m, h/hRatio
 inline scalar spacing(const scalar m, const scalar rho, const label dim)

@@ -81,6 +81,12 @@ struct densityControls
     //- spacing); there the particle keeps it (constant h); 0: none
     scalar minH = 0;
 
+    //- The floor's relative width w: 0, a hard floor (h = max(h(rho),
+    //- minH), the force jumping by beta at it); w > 0, h joins it in C1
+    //- between (1 - w) minH and (1 + w) minH (particleRelations::flooredH),
+    //- the relation h(rho) of every particle there, beta from its slope
+    scalar minHBlend = 0;
+
     //- The reference density
     scalar referenceDensity = 1;
 };

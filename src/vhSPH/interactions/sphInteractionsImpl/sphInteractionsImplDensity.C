@@ -126,6 +126,7 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
     const scalar maxHRatio = controls.maxHRatio;
     const scalar maxH = controls.maxH;
     const scalar minH = controls.minH;
+    const scalar blend = controls.minHBlend;    // > 0: the C1 floor
     const scalar rhoRef = controls.referenceDensity;
     List<char> cappedFlag(n, char(0));
 
@@ -146,13 +147,30 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
                 maxH
             );
             // h held in [hMin, hMax]: outside, the particle keeps the bound
-            // (a constant-h particle, the plain sum)
-            const scalar hMin = min(minH, hMax);
+            // (a constant-h particle, the plain sum); with the C1 floor
+            // (blend > 0) only the cap is such a bound
+            const scalar hMin = blend > 0 ? 0 : min(minH, hMax);
             auto bound = [&](const scalar hRho)
             {
                 return hRho > hMax ? hMax : hRho < hMin ? hMin : hRho;
             };
-            scalar hi = variableH ? particleRelations::hFromDensity<Dim>((hd*m[i]), rhoi) : h[i];
+            // h of a density: (8), through the C1 floor when blend > 0; and
+            // c = (dh/drho)/(dh/drho of (8)) = slope h(rho)/h, 1 without it
+            auto hOf = [&](const scalar rhoX, scalar& cX)
+            {
+                const scalar hRho = particleRelations::hFromDensity<Dim>((hd*m[i]), rhoX);
+                if (blend > 0)
+                {
+                    scalar slope;
+                    const scalar hF = particleRelations::flooredH(hRho, minH, blend, slope);
+                    cX = slope*hRho/hF;
+                    return hF;
+                }
+                cX = 1;
+                return hRho;
+            };
+            scalar c = 1;
+            scalar hi = variableH ? hOf(rhoi, c) : h[i];
             bool capped = variableH && bound(hi) != hi;
             hi = bound(hi);
             scalar S = 0, alpha = 0, Gamma = 1, hdGammadh = 0;
@@ -207,12 +225,14 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
                 {
                     rhoi = S/Gamma;
                     residual[i] = 0;
-                    const scalar hRho = particleRelations::hFromDensity<Dim>((hd*m[i]), rhoi);
+                    scalar cBack;
+                    const scalar hRho = hOf(rhoi, cBack);
                     if (capped && bound(hRho) == hRho)
                     {
                         // back within the bounds: solve with h = h(rho)
                         capped = false;
                         hi = hRho;
+                        c = cBack;
                         ++iter;
                         continue;
                     }
@@ -227,9 +247,13 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
                     break;
                 }
 
-                // Newton-Raphson (53) with dR/drho of (55)
+                // Newton-Raphson (53) with dR/drho of (55); with the C1
+                // floor its h-derivative part times c (dh/drho is c times
+                // that of (8))
                 const scalar dRdrho =
-                    -hdGammadh/Dim + alpha/(rhoi*Dim) + Gamma - S/rhoi;
+                    blend > 0
+                  ? Gamma + c*(-hdGammadh/Dim + alpha/(rhoi*Dim) - S/rhoi)
+                  : -hdGammadh/Dim + alpha/(rhoi*Dim) + Gamma - S/rhoi;
                 scalar rhoNew = rhoi - R/dRdrho;
 
                 // Safeguard: at most a factor of 2 per iteration
@@ -238,7 +262,8 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
                 if (!(rhoNew < 2*rhoi)) { rhoNew = 2*rhoi; guarded = true; }
 
                 const scalar step = mag(rhoNew - rhoi)/rhoi;
-                const scalar hNew = particleRelations::hFromDensity<Dim>((hd*m[i]), rhoNew);
+                scalar cNew;
+                const scalar hNew = hOf(rhoNew, cNew);
                 ++iter;
 
                 if (!guarded && step <= acceptStep)
@@ -251,6 +276,7 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
                     alpha += dAlphadh*(hNew - hi);
                     rhoi = rhoNew;
                     hi = hNew;
+                    c = cNew;
                     contacts.gamma(correction, i, 1/hi, Gamma, hdGammadh);
                     residual[i] = 0.01*tol*sqr(step/acceptStep);
                     break;
@@ -258,6 +284,7 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
 
                 rhoi = rhoNew;
                 hi = hNew;
+                c = cNew;
                 if (bound(hi) != hi)
                 {
                     capped = true;
@@ -271,12 +298,14 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
             cloud.nNeighbours[i] = count;
             cloud.densityIterations[i] = iter;
 
-            // beta (eq. 24 with y gamma'/h as in (55)); 1/Gamma for constant h
+            // beta (eq. 24 with y gamma'/h as in (55)); 1/Gamma for constant
+            // h; with the C1 floor 1/(dR/drho) at R = 0, between the two
             cloud.beta[i] =
-                variableH && !capped
-              ? 1/(-hdGammadh/Dim + alpha/(rhoi*Dim))
-              : 1/Gamma;
-            cappedFlag[i] = capped;
+                !variableH || capped ? 1/Gamma
+              : blend > 0
+              ? 1/(Gamma*(1 - c) + c*(-hdGammadh/Dim + alpha/(rhoi*Dim)))
+              : 1/(-hdGammadh/Dim + alpha/(rhoi*Dim));
+            cappedFlag[i] = capped || (blend > 0 && c < 1);
         }
     );
 

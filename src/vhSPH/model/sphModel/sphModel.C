@@ -43,7 +43,8 @@ Foam::densityControls readDensityControls
         const dictionary& dd = sphDict::subDict(dict, "density");
         sphDict::checkKeywords
         (
-            dd, {"tolerance", "maxIterations", "maxHRatio", "maxH", "minH"}
+            dd,
+            {"tolerance", "maxIterations", "maxHRatio", "maxH", "minH", "minHBlend"}
         );
         controls.tolerance =
             sphDict::getInRangeOrDefault(dd, "tolerance", 1e-13, 1e-16, 1e-2);
@@ -53,6 +54,16 @@ Foam::densityControls readDensityControls
             sphDict::getInRangeOrDefault(dd, "maxHRatio", 100, 1, 1e12);
         controls.maxH = sphDict::getPositiveOrDefault(dd, "maxH", GREAT);
         controls.minH = sphDict::getNonNegativeOrDefault(dd, "minH", 0);
+        controls.minHBlend =
+            sphDict::getInRangeOrDefault(dd, "minHBlend", 0, 0, 0.9);
+        if (controls.minHBlend > 0 && !(controls.minH > 0))
+        {
+            FatalIOErrorInFunction(dd)
+                << "minHBlend " << controls.minHBlend << " without minH in "
+                << dd.name() << nl
+                << "    The blend is the width of the floor minH: give minH"
+                << exit(FatalIOError);
+        }
         if (controls.minH > controls.maxH)
         {
             FatalIOErrorInFunction(dd)

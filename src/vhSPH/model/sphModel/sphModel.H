@@ -48,6 +48,8 @@ Description
             maxHRatio       100;         // h cap over h(rho_ref) [100]
             maxH            0.1;         // h cap in m, every particle [none]
             minH            0.02;        // h floor in m, every particle [none]
+            minHBlend       0.2;         // C1 floor from (1 - w) to (1 + w)
+                                         // minH, w in [0, 0.9] [0: hard]
         }
         neighbourMargin  0.02;           // list radius 2h(1 + margin) [0.02]
         neighbourSkin    0.2;            // lists kept over steps: built with

@@ -396,6 +396,7 @@ void Foam::sphModel::predictDensity(const scalar dt)
     const scalarField& rateOld = cloud_.densityRateOld;
     const scalar ab2 = lastDeltaT_ > 0 ? 0.5*dt/lastDeltaT_ : 0;
     const scalar minH = densityControls_.minH;
+    const scalar blend = densityControls_.minHBlend;
     const label n = cloud_.nLocal();
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
@@ -407,7 +408,12 @@ void Foam::sphModel::predictDensity(const scalar dt)
         h[i] = particleRelations::hFromDensity(hd*m[i], rho[i], dim_);
         // not below the floor (the lists' radius: a floored particle would
         // otherwise rebuild them every step); a NaN h stays NaN
-        if (h[i] < minH)
+        if (blend > 0)
+        {
+            scalar slope;
+            h[i] = particleRelations::flooredH(h[i], minH, blend, slope);
+        }
+        else if (h[i] < minH)
         {
             h[i] = minH;
         }
