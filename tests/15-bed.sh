@@ -74,9 +74,10 @@ for key, bar in (("speed", 9e-5), ("eta", 4.7e-3)):
 PY
 
 # The still lake over the Okushiri bed (lakeAtRest/okushiri, dx 0.04, 10 s):
-# the deep water (depth > 3 cm) still to 1e-3 sqrt(g d) over 5 s, the
-# shoreline and eta against the bars of validate.py; and that the checks
-# bite: the tutorial's relaxation (10 s, no quench) must fail them
+# the deep water (depth > 3 cm) still to 1e-3 sqrt(g d) over 5 s and 10 s,
+# the shoreline and eta against the bars of validate.py; and that the checks
+# bite: the tutorial's relaxation (10 s, no quench) must fail them, and so
+# must the case without its floor on h (minH, minHBlend; 2 s)
 ok="$lake/okushiri"
 newCase shallowWater/lakeAtRest/okushiri "$ok"
 /usr/bin/python3 "$tut/okushiri/makeBed.py" "$ok" > /dev/null || fail "the Okushiri bed"
@@ -98,6 +99,22 @@ then
         fail "the Okushiri still-lake checks pass with the tutorial's relaxation (10 s, no quench)"
     else
         pass "the Okushiri still-lake checks fail with the tutorial's relaxation (10 s, no quench): $(grep -c FAIL "$okq/log.validate") FAIL lines"
+    fi
+fi
+okf="$runDir/noFloor/lakeAtRest"
+newCase shallowWater/lakeAtRest/okushiri "$okf/okushiri"
+cp "$tut"/lakeAtRest/*.py "$okf/"
+cp "$ok/constant/bed.xyz" "$okf/okushiri/constant/"
+setEntry "$okf/okushiri/system/controlDict" endTime 2
+foamDictionary -entry density.minH -remove "$okf/okushiri/constant/sphProperties" > /dev/null
+foamDictionary -entry density.minHBlend -remove "$okf/okushiri/constant/sphProperties" > /dev/null
+if solve "$okf/okushiri"
+then
+    if /usr/bin/python3 "$okf/validate.py" --dir "$okf" okushiri > "$okf/log.validate" 2>&1
+    then
+        fail "the Okushiri still-lake checks pass without the floor on h"
+    else
+        pass "the Okushiri still-lake checks fail without the floor on h (minH, minHBlend): $(grep FAIL "$okf/log.validate" | head -1)"
     fi
 fi
 

@@ -48,10 +48,11 @@ BARS = {
     # 8.8e-5 over 10 s; at dx 0.025 4.3e-4 and 0.0125 1.1e-4 (order 2)
     "stepSmoothed": {"speed": 2e-4, "eta": 2.4e-3},
     "hill": {"speed": 1.2e-4, "eta": 1.6e-3},
-    # measured at dx 0.04 (relaxed 100 s, quenched): 3.2e-2, 9.9e-2 (the
-    # islands' shores), deep 3.2e-3 and 2.4e-2 (the bed step at x = 1.98),
-    # the deep water over 5 s 4.4e-4: its bar is issue 14's 1e-3
-    "okushiri": {"speed": 5e-2, "eta": 0.15, "speedInterior": 5e-3,
+    # measured at dx 0.04 (relaxed 100 s, quenched, the C1 floor minH 0.04):
+    # 2.7e-2, 2.7e-2 (the bed step at x = 1.98), deep 2.3e-4 and 2.5e-2 (the
+    # step), the deep water over 5 s 1.8e-4; the deep water's bars issue 14's
+    # 1e-3 (without the floor 3.2e-2, 9.9e-2, 3.2e-3, 2.4e-2, 4.4e-4)
+    "okushiri": {"speed": 4e-2, "eta": 4e-2, "speedInterior": 1e-3,
                  "etaInterior": 3.5e-2, "speedInteriorEarly": 1e-3},
 }
 
