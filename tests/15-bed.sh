@@ -85,38 +85,37 @@ if solve "$ok"
 then
     /usr/bin/python3 "$lake/validate.py" --dir "$lake" okushiri
 fi
-okq="$runDir/noQuench/lakeAtRest"
-newCase shallowWater/lakeAtRest/okushiri "$okq/okushiri"
-cp "$tut"/lakeAtRest/*.py "$okq/"
-cp "$ok/constant/bed.xyz" "$okq/okushiri/constant/"
-setEntry "$okq/okushiri/system/controlDict" endTime 2
-foamDictionary -entry relaxation.quenchTime -remove "$okq/okushiri/system/sphSetParticlesDict" > /dev/null
-setEntry "$okq/okushiri/system/sphSetParticlesDict" relaxation.time 10
-if solve "$okq/okushiri"
-then
-    if /usr/bin/python3 "$okq/validate.py" --dir "$okq" okushiri > "$okq/log.validate" 2>&1
+# lakeMustFail NAME WHAT EDIT...: the Okushiri lake in $runDir/NAME, changed
+# by the command EDIT... (run in the case), to 2 s: its checks must fail
+lakeMustFail()
+{
+    local base="$runDir/$1/lakeAtRest" what="$2"
+    shift 2
+    newCase shallowWater/lakeAtRest/okushiri "$base/okushiri"
+    cp "$tut"/lakeAtRest/*.py "$base/"
+    cp "$ok/constant/bed.xyz" "$base/okushiri/constant/"
+    setEntry "$base/okushiri/system/controlDict" endTime 2
+    (cd "$base/okushiri" && "$@" > /dev/null) || { fail "set-up $what"; return; }
+    solve "$base/okushiri" || return
+    if /usr/bin/python3 "$base/validate.py" --dir "$base" okushiri > "$base/log.validate" 2>&1
     then
-        fail "the Okushiri still-lake checks pass with the tutorial's relaxation (10 s, no quench)"
+        fail "the Okushiri still-lake checks pass $what"
     else
-        pass "the Okushiri still-lake checks fail with the tutorial's relaxation (10 s, no quench): $(grep -c FAIL "$okq/log.validate") FAIL lines"
+        pass "the Okushiri still-lake checks fail $what: $(grep -c FAIL "$base/log.validate") FAIL lines, the first: $(grep FAIL "$base/log.validate" | head -1)"
     fi
-fi
-okf="$runDir/noFloor/lakeAtRest"
-newCase shallowWater/lakeAtRest/okushiri "$okf/okushiri"
-cp "$tut"/lakeAtRest/*.py "$okf/"
-cp "$ok/constant/bed.xyz" "$okf/okushiri/constant/"
-setEntry "$okf/okushiri/system/controlDict" endTime 2
-foamDictionary -entry density.minH -remove "$okf/okushiri/constant/sphProperties" > /dev/null
-foamDictionary -entry density.minHBlend -remove "$okf/okushiri/constant/sphProperties" > /dev/null
-if solve "$okf/okushiri"
-then
-    if /usr/bin/python3 "$okf/validate.py" --dir "$okf" okushiri > "$okf/log.validate" 2>&1
-    then
-        fail "the Okushiri still-lake checks pass without the floor on h"
-    else
-        pass "the Okushiri still-lake checks fail without the floor on h (minH, minHBlend): $(grep FAIL "$okf/log.validate" | head -1)"
-    fi
-fi
+}
+noQuench()
+{
+    foamDictionary -entry relaxation.quenchTime -remove system/sphSetParticlesDict \
+        && setEntry system/sphSetParticlesDict relaxation.time 10
+}
+noFloor()
+{
+    foamDictionary -entry density.minH -remove constant/sphProperties \
+        && foamDictionary -entry density.minHBlend -remove constant/sphProperties
+}
+lakeMustFail noQuench "with the tutorial's relaxation (10 s, no quench)" noQuench
+lakeMustFail noFloor "without the floor on h (minH, minHBlend)" noFloor
 
 # massIterations: the masses make the density solution the prescribed depth
 m="$runDir/massIterations/bump"

@@ -6,6 +6,7 @@
 
 #include "bedGrid.H"
 #include "error.H"
+#include "OStringStream.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -33,7 +34,8 @@ Foam::bedGrid::bedGrid()
     nx_(2),
     ny_(2),
     padded_(16, Zero),
-    coverage_()
+    coverage_(),
+    smoothing_(0)
 {}
 
 
@@ -58,7 +60,8 @@ Foam::bedGrid::bedGrid
     nx_(max(nx, label(2))),
     ny_(max(ny, label(2))),
     padded_((nx_ + 2)*(ny_ + 2), Zero),
-    coverage_(coverage)
+    coverage_(coverage),
+    smoothing_(0)
 {
     if (nx < 1 || ny < 1 || values.size() != nx*ny || !(dx_ > 0) || !(dy_ > 0))
     {
@@ -115,7 +118,7 @@ Foam::bedGrid Foam::bedGrid::smoothed(const scalar sigma) const
     auto smoothAlong = [&](const scalar d, const label n, const label step,
                            const label nLines, const label lineStep)
     {
-        if (n < 2 || !(sigma > 0.01*d) || d >= VGREAT) return;
+        if (n < 2 || !(sigma > 0.01*d)) return;     // (d = VGREAT: one node)
         const label kMax = label(std::ceil(4*sigma/d));
         scalarList w(kMax + 1);
         scalar wSum = 0;
@@ -154,7 +157,7 @@ Foam::bedGrid Foam::bedGrid::smoothed(const scalar sigma) const
             out[i + j*nxOut] = values[i + j*nx_];
         }
     }
-    return bedGrid
+    bedGrid result
     (
         x0_, y0_,
         nxOut > 1 ? dx_ : 1, nyOut > 1 ? dy_ : 1,
@@ -162,6 +165,22 @@ Foam::bedGrid Foam::bedGrid::smoothed(const scalar sigma) const
         out,
         coverage_
     );
+    result.smoothing_ = sigma;
+    return result;
+}
+
+
+Foam::string Foam::bedGrid::description() const
+{
+    OStringStream os;
+    os  << nx_ << " x " << ny_ << " nodes, spacing " << dx_ << " x " << dy_
+        << ", b in [" << minValue() << ", " << maxValue() << "]";
+    if (smoothing_ > 0)
+    {
+        os  << " (smoothed by a Gaussian of sigma " << smoothing_ << ")";
+    }
+    os  << ", bicubic Catmull-Rom";
+    return os.str();
 }
 
 

@@ -38,6 +38,7 @@ SourceFiles
 #include "scalarField.H"
 #include "vector.H"
 #include "boundBox.H"
+#include "string.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -66,6 +67,10 @@ class bedGrid
         //- Where the data holds (the cells of a raster, the nodes of a
         //- point list): b is defined beyond the nodes only within it
         boundBox coverage_;
+
+        //- The standard deviation of the Gaussian its nodes were smoothed
+        //- by (smoothed()); 0: as given
+        scalar smoothing_;
 
 
     // Private Member Functions
@@ -133,6 +138,11 @@ public:
         //- repeated beyond the edges.  A direction of one node, or sigma
         //- below a hundredth of its spacing, is left as it is
         bedGrid smoothed(const scalar sigma) const;
+
+        //- "nx x ny nodes, spacing dx x dy, b in [lo, hi], bicubic
+        //- Catmull-Rom", with the smoothing when there is one: for the
+        //- beds' descriptions
+        string description() const;
 
         //- The smallest and largest node value
         scalar minValue() const;

@@ -49,7 +49,6 @@ Foam::rasterBed::rasterBed
     sphBed(dict, dim),
     file_(),
     format_(),
-    smoothing_(0),
     grid_()
 {
     sphDict::checkKeywords
@@ -85,11 +84,10 @@ Foam::rasterBed::rasterBed
       ? readEsriAscii(scale, offset)
       : readPointList(scale, offset);
 
-    smoothing_ = dict.getOrDefault<scalar>("smoothing", 0);
-    if (smoothing_ != 0)
+    const scalar sigma = sphDict::getNonNegativeOrDefault(dict, "smoothing", 0);
+    if (sigma > 0)
     {
-        smoothing_ = sphDict::getNonNegative(dict, "smoothing");
-        grid_ = grid_.smoothed(smoothing_);
+        grid_ = grid_.smoothed(sigma);
     }
 }
 
@@ -141,15 +139,8 @@ void Foam::rasterBed::values
 Foam::string Foam::rasterBed::description() const
 {
     OStringStream os;
-    os  << "raster " << file_ << " (" << format_ << "), " << grid_.nx()
-        << " x " << grid_.ny() << " nodes, spacing " << grid_.dx() << " x "
-        << grid_.dy() << ", b in [" << grid_.minValue() << ", "
-        << grid_.maxValue() << "]";
-    if (smoothing_ > 0)
-    {
-        os  << " (smoothed by a Gaussian of sigma " << smoothing_ << ")";
-    }
-    os  << ", bicubic Catmull-Rom";
+    os  << "raster " << file_ << " (" << format_ << "), "
+        << grid_.description().c_str();
     return os.str();
 }
 

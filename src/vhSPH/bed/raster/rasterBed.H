@@ -74,9 +74,6 @@ class rasterBed
         fileName file_;
         word format_;
 
-        //- Standard deviation of the Gaussian filter of the nodes (0: none)
-        scalar smoothing_;
-
         //- The interpolant
         bedGrid grid_;
 

@@ -30,16 +30,14 @@ Foam::triSurfaceBed::triSurfaceBed
     sphBed(dict, dim),
     file_(caseFile("file", fileName("constant")/"triSurface")),
     nTriangles_(0),
-    smoothing_(0),
     grid_()
 {
     sphDict::checkKeywords(dict, {"type", "file", "cellSize", "smoothing"});
     grid_ = sample(domain, sphDict::getPositive(dict, "cellSize"));
-    smoothing_ = dict.getOrDefault<scalar>("smoothing", 0);
-    if (smoothing_ != 0)
+    const scalar sigma = sphDict::getNonNegativeOrDefault(dict, "smoothing", 0);
+    if (sigma > 0)
     {
-        smoothing_ = sphDict::getNonNegative(dict, "smoothing");
-        grid_ = grid_.smoothed(smoothing_);
+        grid_ = grid_.smoothed(sigma);
     }
 }
 
@@ -206,14 +204,7 @@ Foam::string Foam::triSurfaceBed::description() const
 {
     OStringStream os;
     os  << "triSurface " << file_ << " (" << nTriangles_ << " triangles),"
-        << " sampled on " << grid_.nx() << " x " << grid_.ny() << " nodes,"
-        << " spacing " << grid_.dx() << " x " << grid_.dy() << ", b in ["
-        << grid_.minValue() << ", " << grid_.maxValue() << "]";
-    if (smoothing_ > 0)
-    {
-        os  << " (smoothed by a Gaussian of sigma " << smoothing_ << ")";
-    }
-    os  << ", bicubic Catmull-Rom";
+        << " sampled on " << grid_.description().c_str();
     return os.str();
 }
 

@@ -59,9 +59,6 @@ class triSurfaceBed
         //- Number of triangles read
         label nTriangles_;
 
-        //- Standard deviation of the Gaussian filter of the nodes (0: none)
-        scalar smoothing_;
-
         //- The sampled grid
         bedGrid grid_;
 
