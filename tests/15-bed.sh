@@ -1,7 +1,8 @@
 #!/bin/bash
 # Bed elevation, fast variants of lakeAtRest and thackerBasin: the 1-D bump,
 # step and smoothed step relaxed to rest and run for 5 s (the smoothed
-# step's eta converging at order 2 with dx, the sharp step's not), the 2-D hill at dx = 0.2 for
+# step's eta converging at order 2 with dx, the sharp step's not, the
+# bump's at order 1), the 2-D hill at dx = 0.2 for
 # 5 s (max |u|/sqrt(g d), max |eta - eta0|/d against bars), Thacker's lens
 # for one period (depth L1, shoreline, centre, energy drift), massIterations
 # (the density solution reproduces the prescribed depth); the still lake
@@ -33,15 +34,18 @@ grep -q "(converged)" "$lake/bump/log.sphSetParticles" \
 
 # A smoothed bed step is balanced to O(h^2): eta at dx 0.05 and 0.025 (2 s)
 # falls by more than 3 (1.59e-3, 4.3e-4 measured: order 1.9), where the
-# sharp step's stays (0.175, 0.165)
+# sharp step's stays (0.175, 0.165); the bump's, first order at its kinks
+# (b' jumps at x = 8, 12), falls by more than 1.5 and below issue 14's
+# 1e-3 at dx 0.025 (over 10 s: 1.05e-3, 5.0e-4, and 2.9e-4 at dx 0.0125)
 conv="$runDir/stepConvergence"
-for c in stepSmoothed step
+for c in stepSmoothed step bump
 do
     for dx in 0.05 0.025
     do
         d="$conv/$c-$dx/lake"
         newCase shallowWater/lakeAtRest/$c "$d/$c"
-        /usr/bin/python3 "$tut/lakeAtRest/makeBed.py" "$d/$c" step
+        bed=${c%Smoothed}
+        /usr/bin/python3 "$tut/lakeAtRest/makeBed.py" "$d/$c" $bed
         cp "$tut"/lakeAtRest/*.py "$d/"
         setEntry "$d/$c/system/controlDict" endTime 2
         setEntry "$d/$c/system/sphSetParticlesDict" dx $dx
@@ -51,7 +55,7 @@ done
 /usr/bin/python3 - "$conv" <<'PY'
 import json, math, sys
 e = {}
-for c in ("stepSmoothed", "step"):
+for c in ("stepSmoothed", "step", "bump"):
     for dx in ("0.05", "0.025"):
         try:
             e[c, dx] = json.load(open("%s/%s-%s/lake/validation.json" % (sys.argv[1], c, dx)))[c]["max_eta"]
@@ -62,6 +66,10 @@ for c, want in (("stepSmoothed", True), ("step", False)):
     ok = (r > 3) == want if math.isfinite(r) else False
     print("%s 15-bed: %s, max |eta - eta0|/d at dx 0.05 and 0.025 (2 s): %.3e, %.3e, ratio %.2f (%s 3)"
           % ("PASS" if ok else "FAIL", c, e[c, "0.05"], e[c, "0.025"], r, "above" if want else "not above"))
+r = e["bump", "0.05"]/e["bump", "0.025"]
+ok = math.isfinite(r) and r > 1.5 and e["bump", "0.025"] < 1e-3
+print("%s 15-bed: bump, max |eta - eta0|/d at dx 0.05 and 0.025 (2 s): %.3e, %.3e, ratio %.2f (above 1.5, below 1e-3 at 0.025)"
+      % ("PASS" if ok else "FAIL", e["bump", "0.05"], e["bump", "0.025"], r))
 PY
 # the hill at dx = 0.2: its own bars (the tutorial's dx = 0.1 halves eta)
 /usr/bin/python3 "$lake/validate.py" --dir "$lake" hill > "$lake/log.hill" 2>&1
