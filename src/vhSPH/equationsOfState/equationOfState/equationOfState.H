@@ -105,12 +105,21 @@ public:
         //- Reference density (rhoW for shallow water)
         virtual scalar referenceDensity() const = 0;
 
-        //- p and c of every particle
+        //- p and c of every particle (the particle loops of a model:
+        //- equationOfStateFields)
         virtual void correct
         (
             const scalarField& rho,
             scalarField& p,
             scalarField& c
+        ) const = 0;
+
+        //- Sum of m pi(rho) over the first n particles, in their order
+        virtual scalar internalEnergy
+        (
+            const UList<scalar>& mass,
+            const UList<scalar>& rho,
+            const label n
         ) const = 0;
 };
 

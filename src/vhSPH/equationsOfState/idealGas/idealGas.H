@@ -30,7 +30,7 @@ SourceFiles
 #ifndef vhSPH_idealGasEquationOfState_H
 #define vhSPH_idealGasEquationOfState_H
 
-#include "equationOfState.H"
+#include "equationOfStateFields.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -43,9 +43,9 @@ namespace equationsOfState
                            Class idealGas Declaration
 \*---------------------------------------------------------------------------*/
 
-class idealGas
+class idealGas final
 :
-    public equationOfState
+    public equationOfStateFields<idealGas>
 {
     // Private Data
 
@@ -91,13 +91,6 @@ public:
         {
             return rho0_;
         }
-
-        virtual void correct
-        (
-            const scalarField& rho,
-            scalarField& p,
-            scalarField& c
-        ) const;
 };
 
 

@@ -31,7 +31,7 @@ SourceFiles
 #ifndef vhSPH_shallowWaterEquationOfState_H
 #define vhSPH_shallowWaterEquationOfState_H
 
-#include "equationOfState.H"
+#include "equationOfStateFields.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -44,9 +44,9 @@ namespace equationsOfState
                            Class shallowWater Declaration
 \*---------------------------------------------------------------------------*/
 
-class shallowWater
+class shallowWater final
 :
-    public equationOfState
+    public equationOfStateFields<shallowWater>
 {
     // Private Data
 
@@ -104,13 +104,6 @@ public:
         {
             return g_;
         }
-
-        virtual void correct
-        (
-            const scalarField& rho,
-            scalarField& p,
-            scalarField& c
-        ) const;
 };
 
 

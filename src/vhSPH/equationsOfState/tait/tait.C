@@ -42,26 +42,5 @@ Foam::equationsOfState::tait::tait
 }
 
 
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-void Foam::equationsOfState::tait::correct
-(
-    const scalarField& rho,
-    scalarField& p,
-    scalarField& c
-) const
-{
-    const label n = rho.size();
-    p.setSize(n);
-    c.setSize(n);
-
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
-    {
-        p[i] = this->p(rho[i]);
-        c[i] = this->c(rho[i]);
-    }
-}
-
 
 // ************************************************************************* //

@@ -32,7 +32,7 @@ SourceFiles
 #ifndef vhSPH_taitEquationOfState_H
 #define vhSPH_taitEquationOfState_H
 
-#include "equationOfState.H"
+#include "equationOfStateFields.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -45,9 +45,9 @@ namespace equationsOfState
                            Class tait Declaration
 \*---------------------------------------------------------------------------*/
 
-class tait
+class tait final
 :
-    public equationOfState
+    public equationOfStateFields<tait>
 {
     // Private Data
 
@@ -94,13 +94,6 @@ public:
         {
             return rho0_;
         }
-
-        virtual void correct
-        (
-            const scalarField& rho,
-            scalarField& p,
-            scalarField& c
-        ) const;
 };
 
 

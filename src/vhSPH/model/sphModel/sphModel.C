@@ -327,13 +327,13 @@ Foam::sphModel::totals Foam::sphModel::computeTotals() const
         t.momentum += m*v;
         t.angularMomentum += m*(c.position[i] ^ v);
         t.kinetic += 0.5*m*magSqr(v);
-        t.internal += m*eos_->pi(c.density[i]);
         t.potential -= m*(bodyForce_ & c.position[i]);
         if (bed)
         {
             t.potential += m*gBed_*bedElevation_[i];
         }
     }
+    t.internal = eos_->internalEnergy(c.mass, c.density, c.nLocal());
     t.wallContact = barrier_.energy(c, contacts_);
     reduce(t.mass, sumOp<scalar>());
     reduce(t.momentum, sumOp<vector>());
@@ -351,11 +351,8 @@ Foam::sphModel::totals Foam::sphModel::computeTotals() const
 
 Foam::scalar Foam::sphModel::internalEnergy() const
 {
-    scalar sum = 0;
-    for (label i = 0; i < cloud_.nLocal(); ++i)
-    {
-        sum += cloud_.mass[i]*eos_->pi(cloud_.density[i]);
-    }
+    const scalar sum =
+        eos_->internalEnergy(cloud_.mass, cloud_.density, cloud_.nLocal());
     return returnReduce(sum + barrier_.energy(cloud_, contacts_), sumOp<scalar>());
 }
 
