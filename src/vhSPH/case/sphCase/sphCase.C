@@ -97,6 +97,7 @@ Foam::sphCase::sphCase(Time& runTime, const fvMesh& mesh)
 void Foam::sphCase::start()
 {
     sphRunChecks::checkTimes(runTime_);
+    sphRunChecks::checkExactPositionsPrecision(runTime_);
     sphCloudIO::removeIncomplete(runTime_.path());
 
     // The start time's directory: OpenFOAM may have written its name with

@@ -116,6 +116,34 @@ void Foam::sphRunChecks::checkTimes(const Time& runTime)
 }
 
 
+void Foam::sphRunChecks::checkExactPositionsPrecision(const Time& runTime)
+{
+    // (the solver writes exactPositions with 17 digits itself; OpenFOAM's
+    // utilities write them as any vector field)
+    const unsigned digits = IOstream::defaultPrecision();
+    if
+    (
+        !Pstream::parRun() || runTime.writeFormat() != IOstream::ASCII
+     || digits >= 17
+    )
+    {
+        return;
+    }
+    WarningInFunction
+        << runTime.controlDict().name() << ": writeFormat ascii with"
+        << " writePrecision " << digits << nl
+        << "    decomposePar and reconstructPar write the particles'"
+        << " exactPositions with " << digits << " digits: a run started"
+        << " from decomposePar's" << nl
+        << "    processor directories starts from positions rounded to "
+        << digits << " digits, and differs from the serial run in the"
+        << " last digits" << nl
+        << "    (and so does a serial restart from reconstructPar's)."
+        << " writePrecision 17, or writeFormat binary, keeps them exact"
+        << endl;
+}
+
+
 void Foam::sphRunChecks::checkInitialCloud
 (
     const sphModel& model,

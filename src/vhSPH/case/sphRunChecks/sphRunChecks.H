@@ -125,6 +125,13 @@ public:
             //- start time (FatalIOError naming the entry)
             static void checkTimes(const Time& runTime);
 
+            //- A parallel run with writeFormat ascii and writePrecision
+            //- below 17: decomposePar and reconstructPar write the
+            //- particles' exactPositions to writePrecision digits, so a
+            //- start from decomposePar's directories is not the serial
+            //- run's start bit for bit (warning naming the entries)
+            static void checkExactPositionsPrecision(const Time& runTime);
+
             //- The initial cloud of directory dir (nTotal particles on all
             //- processors): masses and densities positive, every particle
             //- inside the mesh (cells >= 0), none behind a wall and none on
