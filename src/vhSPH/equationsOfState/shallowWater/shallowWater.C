@@ -41,5 +41,4 @@ Foam::equationsOfState::shallowWater::shallowWater
 }
 
 
-
 // ************************************************************************* //
