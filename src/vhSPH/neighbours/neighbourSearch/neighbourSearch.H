@@ -158,13 +158,16 @@ public:
     // Constructors
 
         //- For dim directions, periodic directions and symmetry planes
-        //- (point, unit normal pairs)
+        //- (point, unit normal pairs).  The lists do not depend on the
+        //- leaf size (only the work does): 32 builds the wet dam's lists
+        //- in 0.77 of the time 12 takes (fewer tree walks and candidate
+        //- gathers, more of the SIMD candidate marks; README, Performance)
         neighbourSearch
         (
             const label dim,
             const periodicBox& periodic,
             const List<Pair<vector>>& mirrors = List<Pair<vector>>(),
-            const label leafSize = 12
+            const label leafSize = 32
         );
 
 
