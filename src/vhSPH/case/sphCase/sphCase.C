@@ -570,7 +570,12 @@ void Foam::sphCase::write()
     const bool atEnd =
         runTime_.value()
      >= runTime_.endTime().value() - 0.5*runTime_.deltaTValue();
-    if (runTime_.writeTime() || atEnd)
+    // Every rank writes if any does: a writeNowSignal (SIGUSR1) that comes
+    // between Time's reduction of the signal flags and its check of them
+    // makes that rank alone take the step as a write time (OpenFOAM v1912,
+    // Time::operator++), and the ranks' writes (collective) then wait for
+    // each other forever (tests/40-parallel hung so on 2026-12-24)
+    if (returnReduce(runTime_.writeTime() || atEnd, orOp<bool>()))
     {
         const auto t0 = std::chrono::steady_clock::now();
         writeTime();
