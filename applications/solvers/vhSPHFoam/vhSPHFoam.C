@@ -37,6 +37,7 @@ Description
 #include "sphCase.H"
 #include "sphTime.H"
 #include "HashTable.H"
+#include "PstreamReduceOps.H"
 #include <new>
 
 using namespace Foam;
@@ -61,7 +62,9 @@ int main(int argc, char *argv[])
 
         Info<< "\nStarting time loop\n" << endl;
 
-        while (runTime.run())
+        // (reduced: a SIGTERM between Time's reduction of the signal flags
+        // and its check of them ends the run on that rank alone)
+        while (returnReduce(runTime.run(), andOp<bool>()))
         {
             sph.setDeltaT();
 
