@@ -60,18 +60,13 @@ do
     check "dx $dx: the account of the mass to 1e-13 ($v)" /usr/bin/python3 -c "import sys; sys.exit(not $v < 1e-13)"
     if [ $dx = 0.02 ]
     then
-        [ $rc = 0 ] && pass "dx 0.02: validate.py's bars (see $d/log.validate)" \
-            || fail "dx 0.02: validate.py's bars (see $d/log.validate)"
+        check "dx 0.02: validate.py's bars (see $d/log.validate)" [ $rc = 0 ]
     fi
 done
 e04=$(figure "$runDir/dx0.04" "flood passage (t")
 e02=$(figure "$runDir/dx0.02" "flood passage (t")
-if /usr/bin/python3 -c "import sys; sys.exit(not $e04/$e02 > 1.6)"
-then
-    pass "the flood's passage against finite volumes converges: L1 depth $e04 at dx 0.04, $e02 at 0.02 (ratio above 1.6)"
-else
-    fail "the flood's passage against finite volumes converges: L1 depth $e04 at dx 0.04, $e02 at 0.02 (ratio above 1.6)"
-fi
+check "the flood's passage against finite volumes converges: L1 depth $e04 at dx 0.04, $e02 at 0.02 (ratio above 1.6)" \
+    /usr/bin/python3 -c "import sys; sys.exit(not $e04/$e02 > 1.6)"
 
 # 2. Without friction ----------------------------------------------------------
 d="$runDir/noFriction"
@@ -81,12 +76,8 @@ if solve "$d"
 then
     /usr/bin/python3 "$d/validate.py" "$d" > "$d/log.validate" 2>&1
     v=$(figure "$d" "uniform flow after (t = 40 s): max |u")
-    if /usr/bin/python3 -c "import sys; sys.exit(not $v > 1e-2)"
-    then
-        pass "without friction the uniform flow fails: max |u - u_n|/u_n $v at 40 s"
-    else
-        fail "without friction the uniform flow fails: max |u - u_n|/u_n $v at 40 s"
-    fi
+    check "without friction the uniform flow fails: max |u - u_n|/u_n $v at 40 s" \
+        /usr/bin/python3 -c "import sys; sys.exit(not $v > 1e-2)"
 fi
 
 # 3. Two ranks -----------------------------------------------------------------

@@ -21,7 +21,7 @@ when a bar is missed; --plots writes channelFlood.png.
 import argparse
 import json
 import os
-import re
+import subprocess
 import sys
 import numpy as np
 
@@ -37,14 +37,6 @@ PASSAGE = [16.0, 18.0, 20.0]
 
 def normal_velocity(d):
     return d**(2.0/3.0)*np.sqrt(S)/N
-
-
-def state(case, t):
-    with open(os.path.join(case, t, "uniform", "vhSPHState")) as f:
-        ob = f.read()
-    ob = ob[ob.index("openBoundaries"):]
-    return {k: float(re.search(r"\b%s\s+([-+0-9.eE]+);" % k, ob).group(1))
-            for k in ("massIn", "massOut", "fluidMassStart")}
 
 
 def main():
@@ -89,16 +81,13 @@ def main():
         print("    t = %4.1f s: L1 depth %.3e, L1 velocity %.3e against the finite volumes" % (t, eD, eU))
     fig["flood passage (t = 16, 18, 20 s): L1 |d - d_FV|/d_flood"] = (worstD, 2e-3)
     fig["flood passage: L1 |u - u_FV|/u_flood"] = (worstU, 1.5e-3)
-    # the account of the mass
-    account = 0.0
-    for t in times:
-        if t == "0":
-            continue
-        q = c.cloud(t, ["mass", "bufferOf"])
-        s = state(case, t)
-        m = q["mass"][q["bufferOf"] < 0].sum()
-        account = max(account, abs(m - (s["fluidMassStart"] + s["massIn"] - s["massOut"]))
-                      / (s["fluidMassStart"] + s["massIn"]))
+    # the account of the mass, as tests/scripts/openChannel.py makes it for
+    # channelFlow (its sixth figure; the others are its own)
+    top = os.environ.get("VHSPH_PROJECT_DIR", os.path.join(here, "..", "..", ".."))
+    out = subprocess.run([sys.executable, os.path.join(top, "tests", "scripts", "openChannel.py"),
+                          case, str(dF), str(uF), "1", "19", "12"],
+                         check=True, capture_output=True, text=True).stdout.split()
+    account = float(out[5])
     fig["account (fluid - start - in + out)/(start + in)"] = (account, 1e-13)
 
     ok = True
