@@ -17,6 +17,8 @@ Description
 #include "particleLattice.H"
 #include "mathematicalConstants.H"
 #include <omp.h>
+#include "packedVectors.H"
+#include <cstring>
 
 using namespace Foam;
 using namespace vhSPHTest;
@@ -671,4 +673,50 @@ TEST_CASE("the pair viscosity in the force loop equals the separate loop", "[vis
     CHECK(mag(pFused - pSplit) < 1e-12*pSplit);
     CHECK(worst < 1e-12*scale);
     }
+}
+
+
+TEST_CASE("the state kept for a fault's write holds the components of the motion and gives the field back bit for bit", "[registry]")
+{
+    // 2-D: a plane at z = 0.05 and velocities with z -0.0 (held once);
+    // a field whose z varies is held whole; 1-D holds x alone
+    Random rnd(3);
+    const label n = 1001;
+    vectorField x(n), v(n), w(n);
+    for (label i = 0; i < n; ++i)
+    {
+        x[i] = vector(rnd.sample01<scalar>(), rnd.sample01<scalar>(), 0.05);
+        v[i] = vector(rnd.GaussNormal<scalar>(), 1e-300*rnd.GaussNormal<scalar>(), -0.0);
+        w[i] = x[i];
+    }
+    w[500].z() = 0.05000000000000001;
+    auto sameBits = [](const vectorField& a, const vectorField& b)
+    {
+        return a.size() == b.size()
+            && std::memcmp(a.cdata(), b.cdata(), a.size()*sizeof(vector)) == 0;
+    };
+    packedVectors px, pv, pw, p1;
+    px.pack(x, 2);
+    pv.pack(v, 2);
+    pw.pack(w, 2);
+    p1.pack(vectorField(n, vector(0.25, 0, 0)), 1);
+    CHECK(px.nHeld() == 2);
+    CHECK(pv.nHeld() == 2);
+    CHECK(pw.nHeld() == 3);
+    CHECK(p1.nHeld() == 1);
+    CHECK(px.byteSize() == size_t(2*n)*sizeof(scalar));
+    CHECK(sameBits(px.unpacked(), x));
+    CHECK(sameBits(pv.unpacked(), v));
+    CHECK(sameBits(pw.unpacked(), w));
+    CHECK(sameBits(p1.unpacked(), vectorField(n, vector(0.25, 0, 0))));
+    // +0.0 where -0.0 was packed: not the same bits, so held whole
+    vectorField v2(v);
+    v2[7].z() = 0.0;
+    packedVectors pv2;
+    pv2.pack(v2, 2);
+    CHECK(pv2.nHeld() == 3);
+    CHECK(sameBits(pv2.unpacked(), v2));
+    vectorField back(n);
+    pv.unpack(back);
+    CHECK(sameBits(back, v));
 }

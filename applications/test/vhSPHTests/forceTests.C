@@ -402,6 +402,105 @@ TEST_CASE("kept lists without removed points equal a fresh build of the others",
 }
 
 
+TEST_CASE("kept lists are filtered into the order of a fresh build in 1-D, 2-D and 3-D, whatever the ids' range", "[neighbours][lists]")
+{
+    // The filter ranks entries in 64 bits when the image, the key and the
+    // id's offset fit (1-D; 2-D with ids over a range below about 4e6) and
+    // in 128 bits otherwise (3-D; 2-D with ids far apart): both must give
+    // a fresh build's order.  Points moved within the skin, every tenth
+    // one from beside the one before it onto it (equal keys: the order is
+    // by id, whichever came first at the build),
+    // ids with negative ones among them
+    for (const label dim : {1, 2, 3})
+    {
+        for (const label idScale : {1, 1000003})
+        {
+            Random rnd(7 + dim + idScale);
+            const label n = dim == 1 ? 300 : 700;
+            vectorField x(n, Zero);
+            scalarField R(n);
+            labelList ids(n);
+            for (label i = 0; i < n; ++i)
+            {
+                for (label k = 0; k < dim; ++k)
+                {
+                    x[i][k] = rnd.sample01<scalar>();
+                }
+                if (i % 10 == 9)
+                {
+                    // beside the one before (on either side), which it
+                    // then lands on
+                    for (label k = 0; k < dim; ++k)
+                    {
+                        x[i][k] = x[i - 1][k] + 1e-3*(rnd.sample01<scalar>() - 0.5);
+                    }
+                }
+                R[i] = (dim == 1 ? 0.02 : dim == 2 ? 0.06 : 0.15)*(1 + 0.5*x[i].x());
+                ids[i] = (i % 3 == 0 ? -1 : 1)*(idScale*i + 5);
+            }
+            periodicBox box;
+            if (dim > 1)
+            {
+                box.length[1] = 1;
+            }
+            const boundBox domain(point(-1, -1, -1), point(2, 2, 2));
+            const scalar skin = 0.3;
+            neighbourSearch kept(dim, box, List<Pair<vector>>(), 8);
+            kept.setKeyBox(domain);
+            kept.build(x, (1 + skin)*R, ids);
+            kept.keep(x, R, ids);
+
+            vectorField y(x);
+            for (label i = 0; i < n; ++i)
+            {
+                for (label k = 0; k < dim; ++k)
+                {
+                    y[i][k] += 0.1*skin*R[i]*(rnd.sample01<scalar>() - 0.5);
+                }
+                if (i % 10 == 9)
+                {
+                    y[i] = y[i - 1];
+                }
+            }
+            kept.filter(y, R, ids);
+
+            neighbourSearch fresh(dim, box, List<Pair<vector>>(), 8);
+            fresh.setKeyBox(domain);
+            fresh.build(y, R, ids);
+            const List<labelList> a(listsOf(kept, n)), b(listsOf(fresh, n));
+            label differ = 0, pairs = 0, reordered = 0;
+            for (label i = 0; i < n; ++i)
+            {
+                pairs += b[i].size();
+                if (a[i] != b[i]) ++differ;
+            }
+            // the moves changed the order of some lists (so the ranks
+            // decided it): the lists of x, built fresh, against those of y
+            {
+                neighbourSearch atX(dim, box, List<Pair<vector>>(), 8);
+                atX.setKeyBox(domain);
+                atX.build(x, R, ids);
+                const List<labelList> c(listsOf(atX, n));
+                for (label i = 0; i < n; ++i)
+                {
+                    labelList ci(c[i]), bi(b[i]);
+                    if (ci != bi)
+                    {
+                        Foam::sort(ci);
+                        Foam::sort(bi);
+                        reordered += (ci == bi);
+                    }
+                }
+            }
+            INFO("dim " << dim << ", id scale " << idScale << ": pairs " << pairs << ", lists only reordered by the moves " << reordered);
+            CHECK(pairs > 4*n);
+            CHECK(reordered > 0);
+            CHECK(differ == 0);
+        }
+    }
+}
+
+
 TEST_CASE("kept lists said to cover by relative moves equal a fresh build", "[neighbours][lists]")
 {
     // Moves far beyond the skin but nearly uniform (a drift, a rotation,

@@ -387,8 +387,8 @@ void Foam::sphCase::writeLastGoodState()
         returnReduce(cloud.id == lastGood_.id, andOp<bool>());
     if (sameOrder)
     {
-        cloud.position = lastGood_.position;
-        cloud.velocity = lastGood_.velocity;
+        lastGood_.position.unpack(cloud.position);
+        lastGood_.velocity.unpack(cloud.velocity);
     }
     else
     {
@@ -397,8 +397,8 @@ void Foam::sphCase::writeLastGoodState()
         List<labelList> ids(Pstream::nProcs());
         List<vectorField> xs(Pstream::nProcs()), vs(Pstream::nProcs());
         ids[Pstream::myProcNo()] = lastGood_.id;
-        xs[Pstream::myProcNo()] = lastGood_.position;
-        vs[Pstream::myProcNo()] = lastGood_.velocity;
+        xs[Pstream::myProcNo()] = lastGood_.position.unpacked();
+        vs[Pstream::myProcNo()] = lastGood_.velocity.unpacked();
         Pstream::gatherList(ids);
         Pstream::gatherList(xs);
         Pstream::gatherList(vs);
@@ -523,8 +523,8 @@ void Foam::sphCase::evolve()
     {
         // The state before the step, as a fault would write it
         const sphCloud& cloud = model_->cloud();
-        lastGood_.position = cloud.position;
-        lastGood_.velocity = cloud.velocity;
+        lastGood_.position.pack(cloud.position, model_->dim());
+        lastGood_.velocity.pack(cloud.velocity, model_->dim());
         lastGood_.id = cloud.id;
         lastGood_.time = runTime_.value() - runTime_.deltaTValue();
         lastGood_.timeIndex = runTime_.timeIndex() - 1;

@@ -31,6 +31,7 @@ SourceFiles
 #ifndef vhSPH_sphCase_H
 #define vhSPH_sphCase_H
 
+#include "packedVectors.H"
 #include "sphCaseInput.H"
 #include "sphCloudIO.H"
 #include "sphMeshFields.H"
@@ -83,10 +84,11 @@ class sphCase
         //- The positions and velocities before the step, by particle id
         //- (a step may store the particles in another order, or move them
         //- to other ranks); a fatal fault writes that state (its densities
-        //- and forces solved again)
+        //- and forces solved again); in 1-D and 2-D only the components
+        //- of the motion are held (packedVectors)
         struct lastGoodState
         {
-            vectorField position, velocity;
+            packedVectors position, velocity;
             labelList id;
             scalar time = 0;
             label timeIndex = 0;

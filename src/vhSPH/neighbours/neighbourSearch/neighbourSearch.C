@@ -651,26 +651,80 @@ void Foam::neighbourSearch::filter
     }
 
     // The rank of each point in the tree's order: its key, as mortonOrder
-    // makes it, then its id
+    // makes it, then its id; an entry's rank puts its image first.  In 64
+    // bits when the image, the key (21 bits a direction) and the id's
+    // offset from the least id fit (1-D and 2-D clouds of up to about 4
+    // million ids; the same order as in 128 bits, in half the memory)
     const point keyLo = keyBox_.min();
     const vector keySpan = max(keyBox_.max() - keyLo, vector::uniform(VSMALL));
-    typedef unsigned __int128 rankType;
-    std::vector<rankType> pointRank(n);
+    label minId = labelMax, maxId = labelMin;
+    #pragma omp parallel for schedule(static) reduction(min:minId) reduction(max:maxId)
+    for (label j = 0; j < n; ++j)
     {
-        rankType* __restrict__ pr = pointRank.data();
-        const label dim = dim_;
+        minId = min(minId, ids[j]);
+        maxId = max(maxId, ids[j]);
+    }
+    auto bitsFor = [](const uint64_t count)
+    {
+        int b = 0;
+        while (b < 64 && (uint64_t(1) << b) < count) ++b;
+        return b;
+    };
+    const int idBits =
+        n ? bitsFor(uint64_t(int64_t(maxId) - int64_t(minId)) + 1) : 0;
+    const int keyBits = 21*int(dim_);
+    const int imageBits = bitsFor(images_.size());
+    const label dim = dim_;
+
+    if (keyBits + idBits + imageBits <= 64)
+    {
+        std::vector<uint64_t> pointRank(n);
+        uint64_t* __restrict__ pr = pointRank.data();
         #pragma omp parallel for schedule(static)
         for (label j = 0; j < n; ++j)
         {
-            pr[j] = (rankType(mortonKey(x[j], keyLo, keySpan, dim)) << 32)
-                  | rankType(uint32_t(ids[j]) ^ 0x80000000u);
+            pr[j] = (mortonKey(x[j], keyLo, keySpan, dim) << idBits)
+                  | uint64_t(int64_t(ids[j]) - int64_t(minId));
         }
+        // (one image: its rank bits are never set; no shift by 64)
+        filterLists<uint64_t>
+        (
+            x, radius, pr, imageBits ? keyBits + idBits : 0
+        );
     }
+    else
+    {
+        typedef unsigned __int128 rank128;
+        std::vector<rank128> pointRank(n);
+        rank128* __restrict__ pr = pointRank.data();
+        #pragma omp parallel for schedule(static)
+        for (label j = 0; j < n; ++j)
+        {
+            pr[j] = (rank128(mortonKey(x[j], keyLo, keySpan, dim)) << 32)
+                  | rank128(uint32_t(ids[j]) ^ 0x80000000u);
+        }
+        filterLists<rank128>(x, radius, pr, 96);
+    }
+}
 
+
+template<class rankType>
+void Foam::neighbourSearch::filterLists
+(
+    const vectorField& x,
+    const scalarField& radius,
+    const rankType* __restrict__ pr,
+    const int imageRankShift
+)
+{
     const label nChunks = chunks_.size();
     const label dim = dim_;
-    const rankType* __restrict__ pr = pointRank.data();
     const labelList& order = order_;
+    // raw pointers, so that the stores of the loop (bytes among them) do
+    // not make the compiler load the fields' addresses again at each entry
+    const point* __restrict__ xp = x.cdata();
+    const scalar* __restrict__ rp = radius.cdata();
+    const imageTransform* __restrict__ images = images_.cdata();
 
     label nPairs = 0;
     #pragma omp parallel
@@ -705,15 +759,15 @@ void Foam::neighbourSearch::filter
 
                 // Each entry within max(R_I, R_J), tested as build() tests
                 // it, and its rank
-                const point& xi = x[i];
-                const scalar Ri = radius[i];
+                const point xi = xp[i];
+                const scalar Ri = rp[i];
                 label nKept = 0, nKeptFirst = 0;
                 for (label q = 0; q < m; ++q)
                 {
                     const label entry = e[q];
                     const label j = index(entry);
                     const label imagei = image(entry);
-                    const point p = imagei == 0 ? x[j] : images_[imagei].apply(x[j]);
+                    const point p = imagei == 0 ? xp[j] : images[imagei].apply(xp[j]);
                     const scalar dx = p.x() - xi.x();
                     scalar r2 = dx*dx;
                     if (dim > 1)
@@ -726,7 +780,7 @@ void Foam::neighbourSearch::filter
                         const scalar dz = p.z() - xi.z();
                         r2 += dz*dz;
                     }
-                    const scalar R = max(Ri, radius[j]);
+                    const scalar R = max(Ri, rp[j]);
                     const bool in = (entry != i && r2 < R*R);
                     within[q] = in;
                     nKept += in;
@@ -734,7 +788,7 @@ void Foam::neighbourSearch::filter
                     // the order of a fresh build: by image (build() visits
                     // them in turn), then along the tree (Morton key, ties
                     // by id: the order of the leaves and within each)
-                    s[q] = (rankType(imagei) << 96) | pr[j];
+                    s[q] = (rankType(imagei) << imageRankShift) | pr[j];
                 }
 
                 // The neighbours first (those of the last filter, in its

@@ -144,6 +144,17 @@ private:
             const labelUList& ids
         );
 
+        //- filter() with each point's rank pr (its key, then its id) and
+        //- an entry's image at bit imageRankShift of its rank
+        template<class rankType>
+        void filterLists
+        (
+            const vectorField& x,
+            const scalarField& radius,
+            const rankType* __restrict__ pr,
+            const int imageRankShift
+        );
+
         //- Squared distance between two boxes
         inline scalar boxDistanceSqr
         (
