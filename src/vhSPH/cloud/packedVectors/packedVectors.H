@@ -61,16 +61,19 @@ public:
             const label n = v.size();
             size_ = n;
             rest_ = n ? v[0] : vector::zero;
-            bool uniform = true;
-            for (label i = 0; i < n && uniform; ++i)
+            const vector r(rest_);
+            label nOther = 0;
+            #pragma omp parallel for schedule(static) reduction(+:nOther)
+            for (label i = 0; i < n; ++i)
             {
-                for (direction k = dim; k < 3; ++k)
+                for (label k = dim; k < 3; ++k)
                 {
-                    uniform = uniform && v[i][k] == rest_[k]
-                        && std::signbit(v[i][k]) == std::signbit(rest_[k]);
+                    nOther +=
+                        !(v[i][k] == r[k])
+                     || std::signbit(v[i][k]) != std::signbit(r[k]);
                 }
             }
-            nHeld_ = uniform ? dim : 3;
+            nHeld_ = nOther ? 3 : dim;
             data_.setSize(nHeld_*n);
             scalar* __restrict__ d = data_.data();
             const label held = nHeld_;
