@@ -170,11 +170,25 @@ Foam::bedGrid Foam::bedGrid::smoothed(const scalar sigma) const
 }
 
 
-Foam::string Foam::bedGrid::description() const
+Foam::string Foam::bedGrid::description(const word& valueName) const
 {
+    // the nodes as given (a direction of one node is held twice) and six
+    // digits, whatever the case's writePrecision
+    const bool alongX = dx_ < VGREAT, alongY = dy_ < VGREAT;
     OStringStream os;
-    os  << nx_ << " x " << ny_ << " nodes, spacing " << dx_ << " x " << dy_
-        << ", b in [" << minValue() << ", " << maxValue() << "]";
+    os.precision(6);
+    os  << (alongX ? nx_ : 1) << " x " << (alongY ? ny_ : 1) << " nodes";
+    if (alongX && alongY)
+    {
+        os  << ", spacing " << dx_ << " x " << dy_;
+    }
+    else if (alongX || alongY)
+    {
+        os  << ", spacing " << (alongX ? dx_ : dy_) << " along "
+            << (alongX ? "x" : "y");
+    }
+    os  << ", " << valueName.c_str() << " in [" << minValue() << ", "
+        << maxValue() << "]";
     if (smoothing_ > 0)
     {
         os  << " (smoothed by a Gaussian of sigma " << smoothing_ << ")";

@@ -140,9 +140,10 @@ public:
         bedGrid smoothed(const scalar sigma) const;
 
         //- "nx x ny nodes, spacing dx x dy, b in [lo, hi], bicubic
-        //- Catmull-Rom", with the smoothing when there is one: for the
-        //- beds' descriptions
-        string description() const;
+        //- Catmull-Rom" (a direction of one node: "spacing dx along x"),
+        //- with the smoothing when there is one, the values named
+        //- valueName: for the beds' and the friction rasters' descriptions
+        string description(const word& valueName = "b") const;
 
         //- The smallest and largest node value
         scalar minValue() const;

@@ -138,9 +138,15 @@ void Foam::rasterBed::values
 
 Foam::string Foam::rasterBed::description() const
 {
+    return describe("b");
+}
+
+
+Foam::string Foam::rasterBed::describe(const word& valueName) const
+{
     OStringStream os;
     os  << "raster " << file_ << " (" << format_ << "), "
-        << grid_.description().c_str();
+        << grid_.description(valueName).c_str();
     return os.str();
 }
 

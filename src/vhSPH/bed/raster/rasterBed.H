@@ -149,6 +149,9 @@ public:
         }
 
         virtual string description() const;
+
+        //- The same with the values named valueName (a friction raster)
+        string describe(const word& valueName) const;
 };
 
 

@@ -115,8 +115,7 @@ Foam::string Foam::frictionCoefficient::description() const
     OStringStream os;
     if (field())
     {
-        os  << name_ << " from the " << raster_->description().c_str()
-            << "; " << name_ << " in [" << minNode_ << ", " << maxNode_ << "]";
+        os  << name_ << " from the " << raster_->describe(name_).c_str();
     }
     else
     {
