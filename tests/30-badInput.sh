@@ -437,6 +437,67 @@ badRun "sphProperties: manning n raster file missing" vhSPHFoam "nn\.asc" "'file
 newMistake "$b1"; setEntry "$props" friction "{ type manning; n { type plane; gradient (0 0 0); } }"
 badRun "sphProperties: manning n { type plane; } (only raster)" vhSPHFoam "sphProperties.friction.n" "'type'.*plane"
 
+# Bed elevation (sphBed) from a raster: the mistakes a DEM brings (issue 14,
+# item 8).  The 1-D base spans x in [-0.1, 12]; a good grid of 3 cells of 7
+# m from x = -1 covers it (and runs, below), each mistake breaks one thing
+bedFile()
+{
+    setEntry "$props" bed "{ type raster; file \"constant/$1\"; }"
+    printf -- "$2" > "$c/constant/$1"
+}
+ascHeader='ncols 3\nnrows 1\nxllcorner -1\nyllcorner -1\ncellsize 7\n'
+
+newMistake "$b1"; bedFile bed.asc "${ascHeader}NODATA_value -9999\n0 -9999 0\n"
+badRun "bed raster: a missing value (NODATA_value) in the DEM" vhSPHFoam "bed\.asc" "NODATA_value.*missing value.*row 1, column 2"
+
+newMistake "$b1"; bedFile bed.asc 'nrows 1\nxllcorner -1\nyllcorner -1\ncellsize 7\n0 0 0\n'
+badRun "bed raster: ncols missing from the header" vhSPHFoam "bed\.asc" "ncols.*missing from the header"
+
+newMistake "$b1"; bedFile bed.asc 'ncols 3\nnrows 1\nxllcentre -1\nyllcorner -1\ncellsize 7\n0 0 0\n'
+badRun "bed raster: header entry xllcentre (misspelt)" vhSPHFoam "bed\.asc" "line 3.*xllcentre.*not an ESRI ASCII grid header entry"
+
+newMistake "$b1"; bedFile bed.asc 'ncols 3\nnrows 1\nxllcorner -1\nyllcorner -1\ncellsize -7\n0 0 0\n'
+badRun "bed raster: cellsize -7" vhSPHFoam "bed\.asc" "cellsize.*positive.*-7"
+
+newMistake "$b1"; bedFile bed.asc "${ascHeader}0 0\n"
+badRun "bed raster: 2 values for 3 x 1" vhSPHFoam "bed\.asc" "ncols and nrows.*2 values"
+
+newMistake "$b1"; bedFile bed.asc "${ascHeader}0 0.0l 0\n"
+badRun "bed raster: a value that is not a number" vhSPHFoam "bed\.asc" "value 2.*'0.0l' is not a number"
+
+newMistake "$b1"; bedFile bed.asc 'ncols 2\nnrows 1\nxllcorner -1\nyllcorner -1\ncellsize 2\n0 0\n'
+badRun "bed raster: a grid that does not cover the domain" vhSPHFoam "bed\.asc" "does not cover the domain.*x in \[-1, 3\]"
+
+newMistake "$b1"; setEntry "$props" bed "{ type raster; file \"constant/dem.asc\"; }"
+badRun "bed raster: the file is not there" vhSPHFoam "dem\.asc" "'file'.*no file"
+
+newMistake "$b1"; bedFile bed.grd "${ascHeader}0 0 0\n"
+badRun "bed raster: an extension that does not tell the format" vhSPHFoam "sphProperties" "format.*esriAscii or xyz"
+
+newMistake "$b1"; bedFile bed.xyz '-1 0 0\n5 0 0\n14 0 0\n'
+badRun "bed point list: points not on a regular grid" vhSPHFoam "bed\.xyz" "x.*not on a regular grid"
+
+newMistake "$b1"; bedFile bed.xyz '-1 -1 0\n10 -1 0\n21 -1 0\n-1 1 0\n21 1 0\n'
+badRun "bed point list: a grid node missing" vhSPHFoam "bed\.xyz" "x y b.*no point at the grid node \(10 1\)"
+
+newMistake "$b1"; bedFile bed.xyz '-1 0 0\n10 0 0\n10 0 0.1\n21 0 0\n'
+badRun "bed point list: a point given twice" vhSPHFoam "bed\.xyz" "line 3.*given twice.*line 2"
+
+newMistake "$b1"; setEntry "$props" bed "{ type rastr; file \"constant/bed.asc\"; }"
+badRun "sphProperties: bed type rastr (unknown)" vhSPHFoam sphProperties "rastr"
+
+# and the good grid, as an ESRI grid and as a point list, runs
+good="$runDir/goodBedAsc"
+cp -r "$b1" "$good"
+setEntry "$good/constant/sphProperties" bed "{ type raster; file \"constant/bed.asc\"; }"
+printf "${ascHeader}NODATA_value -9999\n0 0.001 0\n" > "$good/constant/bed.asc"
+goodRun "1-D base over a raster bed (ESRI grid)" vhSPHFoam "$good" 0.005 0.01
+good="$runDir/goodBedXyz"
+cp -r "$b1" "$good"
+setEntry "$good/constant/sphProperties" bed "{ type raster; file \"constant/bed.xyz\"; }"
+printf -- '-1 0 0\n10 0 0.001\n21 0 0\n' > "$good/constant/bed.xyz"
+goodRun "1-D base over a raster bed (x y b points)" vhSPHFoam "$good" 0.005 0.01
+
 newMistake "$b1"; setEntry "$props" equationOfState "{ type tait; rho0 1000; c0 20; gamma 7; }"
 setEntry "$props" friction "{ type manning; n 0.03; }"
 badRun "sphProperties: manning friction with tait" vhSPHFoam sphProperties "friction.*tait"
