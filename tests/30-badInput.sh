@@ -486,6 +486,39 @@ badRun "bed point list: a point given twice" vhSPHFoam "bed\.xyz" "line 3.*given
 newMistake "$b1"; setEntry "$props" bed "{ type rastr; file \"constant/bed.asc\"; }"
 badRun "sphProperties: bed type rastr (unknown)" vhSPHFoam sphProperties "rastr"
 
+# A bed surface (triSurface, read by OpenFOAM's readers): facets over x in
+# [x0, x1], y in [-1, 1] as an ASCII STL
+stlStrip()
+{
+    local x0="$1" x1="$2"
+    printf 'facet normal 0 0 1\n outer loop\n  vertex %s -1 0\n  vertex %s -1 0\n  vertex %s 1 0\n endloop\nendfacet\n' "$x0" "$x1" "$x1"
+    printf 'facet normal 0 0 1\n outer loop\n  vertex %s -1 0\n  vertex %s 1 0\n  vertex %s 1 0\n endloop\nendfacet\n' "$x0" "$x1" "$x0"
+}
+bedSurface()
+{
+    local file="$1" options="$2"
+    shift 2
+    setEntry "$props" bed "{ type triSurface; file \"$file\"; $options }"
+    mkdir -p "$c/constant/triSurface"
+    {
+        echo "solid bed"
+        while [ $# -gt 0 ]; do stlStrip "$1" "$2"; shift 2; done
+        echo "endsolid bed"
+    } > "$c/constant/triSurface/$file"
+}
+
+newMistake "$b1"; bedSurface bed.stl "cellSize 0.1;" -1 5 6 20
+badRun "bed surface: a gap between its facets over the domain" vhSPHFoam "bed\.stl" "'file'.*does not cover the domain.*no triangle lies over \(5\.[0-9]+ 0\)"
+
+newMistake "$b1"; bedSurface bed.stl "" -1 20
+badRun "bed surface: cellSize missing" vhSPHFoam "sphProperties" "cellSize"
+
+newMistake "$b1"; bedSurface bed.stl "cellSize -0.1;" -1 20
+badRun "bed surface: cellSize -0.1" vhSPHFoam "sphProperties" "cellSize.*-0.1"
+
+newMistake "$b1"; setEntry "$props" bed "{ type triSurface; file \"dem.stl\"; cellSize 0.1; }"
+badRun "bed surface: the file is not there" vhSPHFoam "dem\.stl" "'file'"
+
 # and the good grid, as an ESRI grid and as a point list, runs
 good="$runDir/goodBedAsc"
 cp -r "$b1" "$good"
@@ -497,6 +530,11 @@ cp -r "$b1" "$good"
 setEntry "$good/constant/sphProperties" bed "{ type raster; file \"constant/bed.xyz\"; }"
 printf -- '-1 0 0\n10 0 0.001\n21 0 0\n' > "$good/constant/bed.xyz"
 goodRun "1-D base over a raster bed (x y b points)" vhSPHFoam "$good" 0.005 0.01
+good="$runDir/goodBedStl"
+cp -r "$b1" "$good"
+c="$good"; props="$good/constant/sphProperties"
+bedSurface bed.stl "cellSize 0.1;" -1 5 5 20
+goodRun "1-D base over a bed surface (STL of 4 facets)" vhSPHFoam "$good" 0.005 0.01
 
 newMistake "$b1"; setEntry "$props" equationOfState "{ type tait; rho0 1000; c0 20; gamma 7; }"
 setEntry "$props" friction "{ type manning; n 0.03; }"
