@@ -993,6 +993,25 @@ newMistake "$b1"; setEntry "$props" openBoundaries "{ in { type inflow; point (0
 badRun "openBoundaries: an inflow's depth table ends before endTime" vhSPHFoam sphProperties "depth"
 newMistake "$b1"; setEntry "$props" openBoundaries "{ in { type inflow; point (0.5 0 0); flowDirection (1 0 0); depth constant 1; velocity table ((0.001 1) (1 1)); } }"
 badRun "openBoundaries: an inflow's velocity table starts after the start time" vhSPHFoam sphProperties "velocity"
+# a hydrograph in a file (csvFile, tableFile): OpenFOAM's readers find the
+# mistake, the message must name the entry and the file
+csvCoeffs()
+{
+    echo "csvFile; $1Coeffs { file \"\$FOAM_CASE/constant/$2\"; nHeaderLine 1; refColumn 0; componentColumns ($3); separator \",\"; mergeSeparators no; }"
+}
+newMistake "$b1"; setEntry "$props" openBoundaries "{ in { type inflow; point (0.5 0 0); flowDirection (1 0 0); depth $(csvCoeffs depth hydrograph.csv 1) velocity constant 1; } }"
+badRun "openBoundaries: an inflow's depth csvFile that is not there" vhSPHFoam "hydrograph\.csv" "'depth'.*open boundary 'in'.*cannot open"
+newMistake "$b1"; setEntry "$props" openBoundaries "{ in { type inflow; point (0.5 0 0); flowDirection (1 0 0); depth $(csvCoeffs depth hydrograph.csv 3) velocity constant 1; } }"
+printf 't,depth\n0,1\n1,1\n' > "$c/constant/hydrograph.csv"
+badRun "openBoundaries: an inflow's depth csvFile without its column 3" vhSPHFoam "hydrograph\.csv" "'depth'.*open boundary 'in'.*no column 3"
+newMistake "$b1"; setEntry "$props" openBoundaries "{ in { type inflow; point (0.5 0 0); flowDirection (1 0 0); depth constant 1; velocity $(csvCoeffs velocity hydrograph.csv 1) } }"
+printf 't,velocity\n0,1\n0.005,l\n1,1\n' > "$c/constant/hydrograph.csv"
+badRun "openBoundaries: an inflow's velocity csvFile with a value not a number" vhSPHFoam "hydrograph\.csv" "'velocity'.*open boundary 'in'.*parsing 'l'"
+newMistake "$b1"; setEntry "$props" openBoundaries "{ in { type inflow; point (0.5 0 0); flowDirection (1 0 0); depth $(csvCoeffs depth hydrograph.csv 1) velocity constant 1; } }"
+printf 't,depth\n0,1\n0.005,1\n' > "$c/constant/hydrograph.csv"
+badRun "openBoundaries: an inflow's depth csvFile that ends before endTime" vhSPHFoam "sphProperties" "'depth'.*csvFile.*0.005.*endTime"
+newMistake "$b1"; setEntry "$props" openBoundaries "{ in { type inflow; point (0.5 0 0); flowDirection (1 0 0); depth tableFile; depthCoeffs { file \"\$FOAM_CASE/constant/depth.dat\"; } velocity constant 1; } }"
+badRun "openBoundaries: an inflow's depth tableFile that is not there" vhSPHFoam "depth\.dat" "'depth'.*open boundary 'in'"
 newMistake "$b1"; setEntry "$props" openBoundaries "{ in { type inflow; point (20 0 0); flowDirection (1 0 0); depth constant 1; velocity constant 1; } }"
 badRun "openBoundaries: an inflow's point outside the mesh" vhSPHFoam sphProperties "point"
 newMistake "$b1"; setEntry "$props" openBoundaries "{ in { type inflow; point (-0.09 0 0); flowDirection (1 0 0); depth constant 1; velocity constant 1; } }"

@@ -48,17 +48,76 @@ Foam::openBoundaries::inflow::inflow
 )
 :
     sphOpenBoundary(name, dict, index, dim),
-    depth_(Function1<scalar>::New("depth", dict_)),
+    depth_(readSeries("depth")),
     velocity_
     (
-        readVelocity
-      ? Function1<scalar>::New("velocity", dict_)
-      : autoPtr<Function1<scalar>>()
+        readVelocity ? readSeries("velocity") : autoPtr<Function1<scalar>>()
     ),
     mass_(sphDict::getPositiveOrDefault(dict_, "particleMass", 0)),
     layers_(sphDict::getLabelInRangeOrDefault(dict_, "layers", 4, 2, 100)),
     newestLayer_(0)
 {}
+
+
+// * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
+
+Foam::autoPtr<Foam::Function1<Foam::scalar>>
+Foam::openBoundaries::inflow::readSeries(const word& entry) const
+{
+    // The file of a tableFile or csvFile, from its coefficients (the
+    // entry's own dictionary, or entryCoeffs)
+    fileName file;
+    {
+        const dictionary* coeffs =
+            dict_.isDict(entry)
+          ? &dict_.subDict(entry)
+          : dict_.subDictPtr(entry + "Coeffs");
+        if (coeffs && coeffs->found("file"))
+        {
+            file = coeffs->get<fileName>("file");
+            file.expand();
+        }
+    }
+
+    // OpenFOAM's readers say what is wrong but not in which entry (nor, for
+    // a column or a value, in which file): their error, with both
+    const bool prevIO = FatalIOError.throwExceptions(true);
+    const bool prev = FatalError.throwExceptions(true);
+    autoPtr<Function1<scalar>> series;
+    string message;
+    try
+    {
+        series = Function1<scalar>::New(entry, dict_);
+    }
+    catch (const Foam::IOerror& err)
+    {
+        message = err.message();
+        const fileName where(err.ioFileName());
+        if (where.size() && where != "unknown" && where != file)
+        {
+            message += " (" + err.ioFileName() + ")";
+        }
+    }
+    catch (const Foam::error& err)
+    {
+        message = err.message();
+    }
+    FatalIOError.throwExceptions(prevIO);
+    FatalError.throwExceptions(prev);
+    if (!series.valid())
+    {
+        message.replaceAll("\n", " ");
+        FatalIOErrorInFunction(dict_)
+            << "Entry '" << entry << "' of open boundary '" << name_ << "' in "
+            << dict_.name();
+        if (file.size())
+        {
+            FatalIOError << " (file " << file << ")";
+        }
+        FatalIOError << ": " << message.c_str() << nl << exit(FatalIOError);
+    }
+    return series;
+}
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //

@@ -95,6 +95,13 @@ protected:
 
     // Protected Member Functions
 
+        //- The time series of an entry (a Function1: constant, table,
+        //- tableFile, csvFile, sine, ...); a mistake in it that OpenFOAM's
+        //- reader finds (a file that is not there, a column it does not
+        //- have, a value that is not a number) fatal with the entry, the
+        //- boundary and the file named
+        autoPtr<Function1<scalar>> readSeries(const word& entry) const;
+
         //- The depth of the buffer at time t (the prescribed d_b(t))
         virtual scalar bufferDepth(const scalar t) const
         {
