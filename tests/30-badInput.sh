@@ -519,6 +519,13 @@ badRun "bed surface: cellSize -0.1" vhSPHFoam "sphProperties" "cellSize.*-0.1"
 newMistake "$b1"; setEntry "$props" bed "{ type triSurface; file \"dem.stl\"; cellSize 0.1; }"
 badRun "bed surface: the file is not there" vhSPHFoam "dem\.stl" "'file'"
 
+newMistake "$b1"; bedSurface bed.stk "cellSize 0.1;" -1 20
+badRun "bed surface: an extension no surface reader knows" vhSPHFoam "bed\.stk" "'file' of the bed.*extension 'stk'.*they read.*stl"
+
+newMistake "$b1"; bedSurface bed.stl "cellSize 0.1;" -1 20
+sed -i '0,/vertex -1 -1 0/s//vertex -1 -1 zero/' "$c/constant/triSurface/bed.stl"
+badRun "bed surface: an STL vertex that is not a number" vhSPHFoam "bed\.stl" "'file' of the bed.*line 4.*found 'zero'"
+
 # and the good grid, as an ESRI grid and as a point list, runs
 good="$runDir/goodBedAsc"
 cp -r "$b1" "$good"

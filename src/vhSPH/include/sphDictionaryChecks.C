@@ -311,4 +311,33 @@ Foam::vector Foam::sphDict::getDirection(const dictionary& dict, const word& key
 }
 
 
+
+void Foam::sphDict::readerFailed
+(
+    const dictionary& dict,
+    const word& key,
+    const std::string& what,
+    const fileName& file,
+    std::string message
+)
+{
+    for (char& ch : message)
+    {
+        if (ch == '\n') ch = ' ';
+    }
+    FatalIOErrorInFunction(dict)
+        << "Entry '" << key << "'";
+    if (what.size())
+    {
+        FatalIOError << " of " << what.c_str();
+    }
+    FatalIOError << " in " << dict.name();
+    if (file.size())
+    {
+        FatalIOError << " (file " << file << ")";
+    }
+    FatalIOError << ": " << message.c_str() << nl << exit(FatalIOError);
+    std::abort();   // (exit above does not return)
+}
+
 // ************************************************************************* //

@@ -25,6 +25,9 @@ SourceFiles
 #include "wordList.H"
 #include "vector.H"
 #include "Enum.H"
+#include "fileName.H"
+#include "error.H"
+#include <string>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -136,6 +139,61 @@ EnumType getEnumOrDefault
 
 //- A vector of non-zero length, normalised
 vector getDirection(const dictionary& dict, const word& key);
+
+//- FatalIOError for a reader of OpenFOAM's (a Function1, a surface reader)
+//- that failed on entry key of dict: names the entry, what it is for (e.g.
+//- "open boundary 'in'"; may be empty), the file read (may be empty) and
+//- the reader's message
+[[noreturn]] void readerFailed
+(
+    const dictionary& dict,
+    const word& key,
+    const std::string& what,
+    const fileName& file,
+    std::string message
+);
+
+//- What read() returns (it calls one of OpenFOAM's readers for entry key
+//- of dict): the readers say what is wrong, but not in which entry nor,
+//- often, in which file; their error is fatal again with both
+//- (readerFailed)
+template<class Read>
+auto readWithContext
+(
+    const dictionary& dict,
+    const word& key,
+    const std::string& what,
+    const fileName& file,
+    const Read& read
+) -> decltype(read())
+{
+    const bool prevIO = FatalIOError.throwExceptions(true);
+    const bool prev = FatalError.throwExceptions(true);
+    std::string message;
+    try
+    {
+        auto result = read();
+        FatalIOError.throwExceptions(prevIO);
+        FatalError.throwExceptions(prev);
+        return result;
+    }
+    catch (const Foam::IOerror& err)
+    {
+        message = err.message();
+        const fileName where(err.ioFileName());
+        if (where.size() && where != "unknown" && where != file)
+        {
+            message += " (" + where + ")";
+        }
+    }
+    catch (const Foam::error& err)
+    {
+        message = err.message();
+    }
+    FatalIOError.throwExceptions(prevIO);
+    FatalError.throwExceptions(prev);
+    readerFailed(dict, key, what, file, message);
+}
 
 } // End namespace sphDict
 } // End namespace Foam

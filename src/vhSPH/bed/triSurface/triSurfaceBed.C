@@ -57,7 +57,30 @@ Foam::bedGrid Foam::triSurfaceBed::sample
             << " over the domain, and there is none (no background mesh)"
             << nl << exit(FatalIOError);
     }
-    const triSurface surf(file_);
+    // (OpenFOAM's readers: an unknown extension or a surface they cannot
+    // parse is fatal naming the entry and the file)
+    if (!triSurface::canRead(file_))
+    {
+        std::string known;
+        for (const word& ext : triSurface::readTypes().sortedToc())
+        {
+            known += (known.empty() ? "" : " ") + ext;
+        }
+        sphDict::readerFailed
+        (
+            dict_, "file", "the bed", file_,
+            "OpenFOAM's surface readers do not know the extension '"
+          + file_.ext() + "'; they read " + known
+        );
+    }
+    const triSurface surf
+    (
+        sphDict::readWithContext
+        (
+            dict_, "file", "the bed", file_,
+            [&]() { return triSurface(file_); }
+        )
+    );
     const pointField& pts = surf.points();
     nTriangles_ = surf.size();
 

@@ -79,44 +79,11 @@ Foam::openBoundaries::inflow::readSeries(const word& entry) const
         }
     }
 
-    // OpenFOAM's readers say what is wrong but not in which entry (nor, for
-    // a column or a value, in which file): their error, with both
-    const bool prevIO = FatalIOError.throwExceptions(true);
-    const bool prev = FatalError.throwExceptions(true);
-    autoPtr<Function1<scalar>> series;
-    string message;
-    try
-    {
-        series = Function1<scalar>::New(entry, dict_);
-    }
-    catch (const Foam::IOerror& err)
-    {
-        message = err.message();
-        const fileName where(err.ioFileName());
-        if (where.size() && where != "unknown" && where != file)
-        {
-            message += " (" + err.ioFileName() + ")";
-        }
-    }
-    catch (const Foam::error& err)
-    {
-        message = err.message();
-    }
-    FatalIOError.throwExceptions(prevIO);
-    FatalError.throwExceptions(prev);
-    if (!series.valid())
-    {
-        message.replaceAll("\n", " ");
-        FatalIOErrorInFunction(dict_)
-            << "Entry '" << entry << "' of open boundary '" << name_ << "' in "
-            << dict_.name();
-        if (file.size())
-        {
-            FatalIOError << " (file " << file << ")";
-        }
-        FatalIOError << ": " << message.c_str() << nl << exit(FatalIOError);
-    }
-    return series;
+    return sphDict::readWithContext
+    (
+        dict_, entry, "open boundary '" + name_ + "'", file,
+        [&]() { return Function1<scalar>::New(entry, dict_); }
+    );
 }
 
 
