@@ -37,13 +37,32 @@ Foam::functionObjects::sphProbes::sphProbes
     cloudName_(),
     probes_(),
     fields_(),
-    files_()
+    files_(),
+    dict_()
 {
     read(dict);
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+const Foam::sphModelObject* Foam::functionObjects::sphProbes::findModel() const
+{
+    // The model: by cloud name, or the only one registered
+    if (cloudName_.size())
+    {
+        return obr_.findObject<sphModelObject>
+        (
+            sphModelObject::objectName(cloudName_)
+        );
+    }
+    const HashTable<const sphModelObject*> all
+    (
+        obr_.lookupClass<sphModelObject>()
+    );
+    return all.size() == 1 ? *all.cbegin() : nullptr;
+}
+
 
 bool Foam::functionObjects::sphProbes::read(const dictionary& dict)
 {
@@ -64,7 +83,48 @@ bool Foam::functionObjects::sphProbes::read(const dictionary& dict)
         }
     }
     files_.clear();
+    dict_ = dict;
+
+    // The locations checked now if the cloud is known (it is when the run
+    // starts the function objects), else at the first write
+    const sphModelObject* objPtr = findModel();
+    if (objPtr)
+    {
+        checkLocations(objPtr->model().domain(), objPtr->model().dim());
+    }
     return true;
+}
+
+
+void Foam::functionObjects::sphProbes::checkLocations
+(
+    const boundBox& domain,
+    const label dim
+) const
+{
+    if (!domain.valid())
+    {
+        return;
+    }
+    const scalar tol = 1e-9*max(mag(domain.span()), scalar(1));
+    forAll(probes_, pi)
+    {
+        const point& p = probes_[pi];
+        for (direction k = 0; k < dim; ++k)
+        {
+            if (p[k] < domain.min()[k] - tol || p[k] > domain.max()[k] + tol)
+            {
+                sphDict::badValue
+                (
+                    dict_, "probeLocations",
+                    "locations inside the domain of the cloud, the background"
+                    " mesh's bounds " + Foam::name(domain.min()) + " "
+                  + Foam::name(domain.max()),
+                    "probe " + Foam::name(pi) + " at " + Foam::name(p)
+                );
+            }
+        }
+    }
 }
 
 
@@ -76,26 +136,7 @@ bool Foam::functionObjects::sphProbes::execute()
 
 bool Foam::functionObjects::sphProbes::write()
 {
-    // The model: by cloud name, or the only one registered
-    const sphModelObject* objPtr = nullptr;
-    if (cloudName_.size())
-    {
-        objPtr = obr_.findObject<sphModelObject>
-        (
-            sphModelObject::objectName(cloudName_)
-        );
-    }
-    else
-    {
-        const HashTable<const sphModelObject*> all
-        (
-            obr_.lookupClass<sphModelObject>()
-        );
-        if (all.size() == 1)
-        {
-            objPtr = *all.cbegin();
-        }
-    }
+    const sphModelObject* objPtr = findModel();
     if (!objPtr)
     {
         WarningInFunction
@@ -105,6 +146,10 @@ bool Foam::functionObjects::sphProbes::write()
         return false;
     }
     const sphModel& model = objPtr->model();
+    if (files_.empty())
+    {
+        checkLocations(model.domain(), model.dim());
+    }
     const sphPointInterpolation values(model, probes_);     // collective
     if (!Pstream::master())
     {

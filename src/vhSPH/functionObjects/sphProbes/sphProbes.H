@@ -41,6 +41,7 @@ SourceFiles
 
 #include "regionFunctionObject.H"
 #include "pointField.H"
+#include "boundBox.H"
 #include "HashPtrTable.H"
 #include "OFstream.H"
 
@@ -48,6 +49,8 @@ SourceFiles
 
 namespace Foam
 {
+
+class sphModelObject;
 namespace functionObjects
 {
 
@@ -65,6 +68,21 @@ class sphProbes
         pointField probes_;
         wordList fields_;
         HashPtrTable<OFstream> files_;
+
+        //- Its dictionary (for the check of the locations at the first
+        //- write, when the cloud is known)
+        dictionary dict_;
+
+
+    // Private Member Functions
+
+        //- The cloud's model: by cloud name, or the only one registered
+        //- (nullptr if none)
+        const sphModelObject* findModel() const;
+
+        //- Fatal when a location is outside the domain of the cloud in its
+        //- directions of motion (a gauge there would record zeros all along)
+        void checkLocations(const boundBox& domain, const label dim) const;
 
 
 public:
