@@ -1110,6 +1110,30 @@ then
     fi
 fi
 
+# A friction coefficient in the wrong units: the run goes on, warned, the
+# warning naming the file and the entry (Strickler's 1/n given for n,
+# Manning's n given for Chezy's C); a usual n is not warned about
+for f in "manning n 30 Strickler" "chezy C 0.03 Manning" "manning n 0.03 -"
+do
+    set -- $f
+    good="$runDir/goodFriction$1$3"
+    rm -rf "$good"; cp -r "$b1" "$good"
+    setEntry "$good/constant/sphProperties" friction "{ type $1; $2 $3; }"
+    if goodRun "friction $1 $2 $3: the run goes on" vhSPHFoam "$good" 0.005 0.01
+    then
+        warned=$(sed -n '/FOAM Warning/,/^$/p' "$good/log.vhSPHFoam" | grep -c "Entry '$2' of .*sphProperties.friction.*= $3 is outside the range of natural beds.*$4")
+        if [ "$4" = - ] && ! grep -q "outside the range of natural beds" "$good/log.vhSPHFoam"
+        then
+            pass "friction $1 $2 $3: no warning (a usual value)"
+        elif [ "$4" != - ] && [ "${warned:-0}" -eq 1 ]
+        then
+            pass "friction $1 $2 $3: warned, naming sphProperties.friction and '$2' ($4)"
+        else
+            fail "friction $1 $2 $3: warnings about the range: ${warned:-0} (see $good/log.vhSPHFoam)"
+        fi
+    fi
+done
+
 #------------------------------------------------------------------------------
 
 info "$nMistakes mistakes tried, $nGood good runs"

@@ -22,6 +22,23 @@ Foam::frictionModels::BedFriction<Law>::BedFriction
     c_(dict, Law::coefficientName(), dim, domain, Law::lowest(), Law::strict())
 {
     sphDict::checkKeywords(dict, {"type", Law::coefficientName()});
+
+    // A coefficient outside the range of natural beds: a warning (a
+    // laboratory may want one), naming the entry and what it looks like
+    const scalar lo = c_.minValue(), hi = c_.maxValue();
+    if (hi > Law::usualHighest() || lo < Law::usualLowest())
+    {
+        IOWarningInFunction(dict)
+            << "Entry '" << Law::coefficientName() << "' of " << dict.name()
+            << ": " << Law::typeName() << " " << Law::coefficientName()
+            << (lo == hi ? " = " + Foam::name(lo) : " in [" + Foam::name(lo)
+                + ", " + Foam::name(hi) + "]").c_str()
+            << " is outside the range of natural beds ("
+            << Law::coefficientName() << " "
+            << (hi > Law::usualHighest() ? "above " : "below ")
+            << (hi > Law::usualHighest() ? Law::usualHighest() : Law::usualLowest())
+            << "): " << Law::unusualHint() << "; check its units" << endl;
+    }
 }
 
 

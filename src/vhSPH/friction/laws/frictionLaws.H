@@ -51,6 +51,18 @@ struct manning
     static scalar lowest() { return 0; }
     static bool strict() { return false; }
 
+    //- Above this n is no natural channel or floodplain (Chow's tables
+    //- reach 0.2 for heavy timber): likely other units, or Strickler's
+    //- coefficient 1/n given for n
+    static scalar usualHighest() { return 0.3; }
+    static scalar usualLowest() { return 0; }
+    static const char* unusualHint()
+    {
+        return "Manning's n of channels and floodplains is 0.01 to 0.2"
+            " s m^(-1/3); Strickler's coefficient k_St = 1/n (20 to 100)"
+            " given for n would look like this";
+    }
+
     //- The magnitude of gravity
     scalar g;
 
@@ -70,6 +82,17 @@ struct chezy
     //- C > 0
     static scalar lowest() { return 0; }
     static bool strict() { return true; }
+
+    //- Below this C is no natural channel (C = R^(1/6)/n is 10 to 100
+    //- m^(1/2)/s): likely Manning's n given for C
+    static scalar usualHighest() { return GREAT; }
+    static scalar usualLowest() { return 5; }
+    static const char* unusualHint()
+    {
+        return "Chezy's C of channels and floodplains is 10 to 100"
+            " m^(1/2)/s; a Manning's n (0.01 to 0.2) given for C would"
+            " look like this";
+    }
 
     //- The magnitude of gravity
     scalar g;
