@@ -934,6 +934,8 @@ badRun "controlDict: endTime before startTime" vhSPHFoam controlDict endTime
 # a gauge of sphProbes outside the domain (it would record zeros all along)
 newMistake "$b1"; sed -i 's/probeLocations .*;/probeLocations  ((2 0 0) (200 0 0));/' "$ctrl"
 badRun "controlDict: an sphProbes location outside the domain" vhSPHFoam controlDict "probeLocations.*probe 1 at \(200"
+newMistake "$b1"; sed -i 's/probeLocations .*;/probeLocations  ((2 0 0)); cloud waterr;/' "$ctrl"
+badRun "controlDict: an sphProbes cloud that is not the run's" vhSPHFoam controlDict "'cloud'.*water, not waterr"
 
 newMistake "$b1"; p="$cloud/positions"; sed -i "$(particleLine "$p" 0)s/.*/(0.0001 0 0) 1/" "$p"
 badRun "cloud: a particle on the symmetry plane" vhSPHFoam "lagrangian/water/positions" "wall 'back'"

@@ -85,9 +85,27 @@ bool Foam::functionObjects::sphProbes::read(const dictionary& dict)
     files_.clear();
     dict_ = dict;
 
-    // The locations checked now if the cloud is known (it is when the run
-    // starts the function objects), else at the first write
+    // The cloud and the locations checked now if there is a cloud (there is
+    // when the run starts the function objects), else at the first write
+    const HashTable<const sphModelObject*> all
+    (
+        obr_.lookupClass<sphModelObject>()
+    );
     const sphModelObject* objPtr = findModel();
+    if (!objPtr && cloudName_.size() && all.size())
+    {
+        wordList names;
+        for (const word& key : all.sortedToc())
+        {
+            names.append(key.substr(sphModelObject::objectName("").size()));
+        }
+        std::string known;
+        for (const word& w : names)
+        {
+            known += (known.empty() ? "" : " ") + w;
+        }
+        sphDict::badValue(dict, "cloud", "the name of a cloud of the run: " + known, cloudName_);
+    }
     if (objPtr)
     {
         checkLocations(objPtr->model().domain(), objPtr->model().dim());
