@@ -97,13 +97,14 @@ class sphInteractionsImpl
         //- The sums of a Newton-Raphson sweep over one particle's
         //- neighbours at distances r with masses m (solveDensity): of m f,
         //- m r f', m r ((d+1) f' + q f'') and the count within 2h, in SIMD
-        //- (AVX2 where the machine has it)
+        //- (AVX2 where the machine has it); terms: room for 4 nNbrs values
         static void densitySums
         (
             const scalar* __restrict__ r,
             const scalar* __restrict__ m,
             const label nNbrs,
             const scalar invH,
+            scalar* __restrict__ terms,
             scalar& sumF,
             scalar& sumRdF,
             scalar& sumD2,

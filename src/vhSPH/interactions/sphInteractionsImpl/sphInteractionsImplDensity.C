@@ -10,6 +10,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "particleRelations.H"
+#include "threadScratch.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -21,6 +22,7 @@ void Foam::sphInteractionsImpl<Shape>::densitySums
     const scalar* __restrict__ m,
     const label nNbrs,
     const scalar invH,
+    scalar* __restrict__ terms,
     scalar& sumFOut,
     scalar& sumRdFOut,
     scalar& sumD2Out,
@@ -30,12 +32,7 @@ void Foam::sphInteractionsImpl<Shape>::densitySums
     constexpr scalar qMax = kernelShapes::supportRadius;
 
     // The terms, in SIMD (AVX2 where the machine has it)
-    thread_local std::vector<scalar> buffer;
-    if (label(buffer.size()) < 4*nNbrs)
-    {
-        buffer.resize(8*nNbrs);
-    }
-    scalar* __restrict__ tF = buffer.data();
+    scalar* __restrict__ tF = terms;
     scalar* __restrict__ tRdF = tF + nNbrs;
     scalar* __restrict__ tD2 = tRdF + nNbrs;
     scalar* __restrict__ tIn = tD2 + nNbrs;
@@ -129,6 +126,7 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
     const scalar blend = controls.minHBlend;    // > 0: the C1 floor
     const scalar rhoRef = controls.referenceDensity;
     List<char> cappedFlag(n, char(0));
+    threadScratch scratch;
 
     neighbours.forAllParticles
     (
@@ -178,15 +176,11 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
             label count = 0;
 
             // The distances and masses of the neighbours, once: the
-            // Newton-Raphson sweeps then run over contiguous arrays
-            thread_local std::vector<scalar> nbrR, nbrM;
-            if (label(nbrR.size()) < nNbrs)
-            {
-                nbrR.resize(2*nNbrs);
-                nbrM.resize(2*nNbrs);
-            }
-            scalar* __restrict__ nbrRp = nbrR.data();
-            scalar* __restrict__ nbrMp = nbrM.data();
+            // Newton-Raphson sweeps then run over contiguous arrays (and
+            // room for their terms)
+            scalar* __restrict__ nbrRp = scratch.get(6*nNbrs);
+            scalar* __restrict__ nbrMp = nbrRp + nNbrs;
+            scalar* __restrict__ terms = nbrMp + nNbrs;
             for (label k = 0; k < nNbrs; ++k)
             {
                 vector d;
@@ -211,7 +205,8 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
                 scalar sumF, sumRdF, sumD2, nInSupport;
                 densitySums
                 (
-                    nbrRp, nbrMp, nNbrs, invH, sumF, sumRdF, sumD2, nInSupport
+                    nbrRp, nbrMp, nNbrs, invH, terms,
+                    sumF, sumRdF, sumD2, nInSupport
                 );
                 sumF += m[i]*f0;
                 count = label(nInSupport);

@@ -12,6 +12,7 @@ Description
 
 #include "monaghanPi.H"
 #include "signalVelocityPi.H"
+#include "threadScratch.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -180,6 +181,9 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::internalForces
     // What each ghost feels from the densities of the particles near it
     vectorField ghostForce(ghosts.size(), Zero);
 
+    // Each thread's room for a particle's neighbours
+    threadScratch scratch;
+
     neighbours.forAllParticles
     (
         [&](const label i, const label* nbrs, const label nNbrs)
@@ -222,13 +226,8 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::internalForces
             // What the pair terms need of each neighbour, once, as
             // contiguous arrays: the sums then run branch-free over them
             // (in SIMD), a term outside both supports adding zero
-            thread_local std::vector<scalar> buffer;
             constexpr label nCols = 15;
-            if (label(buffer.size()) < nCols*nNbrs)
-            {
-                buffer.resize(2*nCols*nNbrs);
-            }
-            scalar* __restrict__ dX = buffer.data();
+            scalar* __restrict__ dX = scratch.get(nCols*nNbrs);
             scalar* __restrict__ dY = dX + nNbrs;
             scalar* __restrict__ dZ = dY + nNbrs;
             scalar* __restrict__ vX = dZ + nNbrs;
