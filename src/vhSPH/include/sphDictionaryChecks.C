@@ -33,18 +33,6 @@ Foam::label editDistance(const std::string& a, const std::string& b)
 }
 
 
-Foam::string joinWords(const Foam::wordList& words)
-{
-    Foam::string s;
-    forAll(words, i)
-    {
-        if (i) s += ' ';
-        s += words[i];
-    }
-    return s;
-}
-
-
 Foam::string entryText(const Foam::dictionary& dict, const Foam::word& key)
 {
     const Foam::entry* ePtr = dict.findEntry(key, Foam::keyType::LITERAL);
@@ -311,6 +299,17 @@ Foam::vector Foam::sphDict::getDirection(const dictionary& dict, const word& key
 }
 
 
+Foam::string Foam::sphDict::joinWords(const wordList& words)
+{
+    string s;
+    forAll(words, i)
+    {
+        if (i) s += ' ';
+        s += words[i];
+    }
+    return s;
+}
+
 
 void Foam::sphDict::readerFailed
 (
@@ -339,5 +338,6 @@ void Foam::sphDict::readerFailed
     FatalIOError << ": " << message.c_str() << nl << exit(FatalIOError);
     std::abort();   // (exit above does not return)
 }
+
 
 // ************************************************************************* //

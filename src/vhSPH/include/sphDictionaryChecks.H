@@ -140,6 +140,9 @@ EnumType getEnumOrDefault
 //- A vector of non-zero length, normalised
 vector getDirection(const dictionary& dict, const word& key);
 
+//- The words separated by spaces (for the lists of a message)
+string joinWords(const wordList& words);
+
 //- FatalIOError for a reader of OpenFOAM's (a Function1, a surface reader)
 //- that failed on entry key of dict: names the entry, what it is for (e.g.
 //- "open boundary 'in'"; may be empty), the file read (may be empty) and

@@ -61,16 +61,12 @@ Foam::bedGrid Foam::triSurfaceBed::sample
     // parse is fatal naming the entry and the file)
     if (!triSurface::canRead(file_))
     {
-        std::string known;
-        for (const word& ext : triSurface::readTypes().sortedToc())
-        {
-            known += (known.empty() ? "" : " ") + ext;
-        }
         sphDict::readerFailed
         (
             dict_, "file", "the bed", file_,
             "OpenFOAM's surface readers do not know the extension '"
-          + file_.ext() + "'; they read " + known
+          + file_.ext() + "'; they read "
+          + sphDict::joinWords(triSurface::readTypes().sortedToc())
         );
     }
     const triSurface surf

@@ -46,9 +46,6 @@ class packedVectors
         //- The held components, vector after vector
         scalarList data_;
 
-        //- Number of vectors
-        label size_ = 0;
-
 
 public:
 
@@ -59,7 +56,6 @@ public:
         void pack(const UList<vector>& v, const label dim)
         {
             const label n = v.size();
-            size_ = n;
             rest_ = n ? v[0] : vector::zero;
             const vector r(rest_);
             label nOther = 0;
@@ -90,7 +86,7 @@ public:
         //- Number of vectors
         label size() const
         {
-            return size_;
+            return data_.size()/nHeld_;
         }
 
         //- The components held for each vector
@@ -102,15 +98,16 @@ public:
         //- The list as it was packed, into v of its size
         void unpack(UList<vector>& v) const
         {
-            if (v.size() != size_)
+            const label n = size();
+            if (v.size() != n)
             {
                 FatalErrorInFunction
-                    << v.size() << " vectors to unpack " << size_ << " into"
+                    << v.size() << " vectors to unpack " << n << " into"
                     << exit(FatalError);
             }
             const scalar* __restrict__ d = data_.cdata();
             const label held = nHeld_;
-            for (label i = 0; i < size_; ++i)
+            for (label i = 0; i < n; ++i)
             {
                 vector p(rest_);
                 for (label k = 0; k < held; ++k)
@@ -124,7 +121,7 @@ public:
         //- The list as it was packed, as a field
         tmp<vectorField> unpacked() const
         {
-            tmp<vectorField> tv(new vectorField(size_));
+            tmp<vectorField> tv(new vectorField(size()));
             unpack(tv.ref());
             return tv;
         }

@@ -87,24 +87,19 @@ bool Foam::functionObjects::sphProbes::read(const dictionary& dict)
 
     // The cloud and the locations checked now if there is a cloud (there is
     // when the run starts the function objects), else at the first write
-    const HashTable<const sphModelObject*> all
-    (
-        obr_.lookupClass<sphModelObject>()
-    );
     const sphModelObject* objPtr = findModel();
-    if (!objPtr && cloudName_.size() && all.size())
+    if (!objPtr && cloudName_.size())
     {
-        wordList names;
-        for (const word& key : all.sortedToc())
+        const wordList keys(obr_.lookupClass<sphModelObject>().sortedToc());
+        wordList clouds(keys.size());
+        forAll(keys, k)
         {
-            names.append(key.substr(sphModelObject::objectName("").size()));
+            clouds[k] = keys[k].substr(sphModelObject::objectName("").size());
         }
-        std::string known;
-        for (const word& w : names)
+        if (clouds.size())
         {
-            known += (known.empty() ? "" : " ") + w;
+            sphDict::getChoice(dict, "cloud", clouds);
         }
-        sphDict::badValue(dict, "cloud", "the name of a cloud of the run: " + known, cloudName_);
     }
     if (objPtr)
     {
