@@ -16,6 +16,14 @@
 #   3. minH on 2 ranks: the serial run's steps and positions (1e-9)
 #   4. minH 0 and maxH 1e6 (no bound reached): the 1-D basin bit for bit as
 #      without the entries
+#   5. the tutorial's set-up (the lens at rest relaxed to the discrete
+#      equilibrium, then moved: over the quadratic bed that equilibrium
+#      moved as a whole is an exact solution of the discrete equations):
+#      no spurious velocity at the shoreline (to the relaxation's
+#      tolerance), and sphSetParticles does not stop on a floating-point
+#      trap (FOAM_SIGFPE, on by default: a SIMD lane's division by zero
+#      that the result discards stopped this relaxation on 2026-12-25)
+# Checks 1-3 start from the unrelaxed lattice, as the tutorial did before.
 . "$(dirname "$0")/lib.sh" "$1"
 
 if [ "$(id -u)" -eq 0 ]
@@ -24,7 +32,8 @@ then
 fi
 export OMP_NUM_THREADS=1
 
-# basin DIR DENSITY-ENTRIES: basin2D at dx 0.04 to 1.003 s, set up
+# basin DIR DENSITY-ENTRIES [relaxed]: basin2D at dx 0.04 to 1.003 s, set
+# up from the lattice (maxCo 0.3) or, with "relaxed", as the tutorial's
 basin()
 {
     local d="$1"
@@ -33,6 +42,11 @@ basin()
     cp -r "$VHSPH_TOP/tutorials/shallowWater/thackerBasin/basin2D/system" \
           "$VHSPH_TOP/tutorials/shallowWater/thackerBasin/basin2D/constant" "$d/"
     setEntry "$d/system/sphSetParticlesDict" dx 0.04
+    if [ "$3" != relaxed ]
+    then
+        foamDictionary -entry relaxation -remove "$d/system/sphSetParticlesDict" > /dev/null
+        setEntry "$d/system/controlDict" maxCo 0.3
+    fi
     setEntry "$d/system/controlDict" endTime 1.003
     setEntry "$d/system/controlDict" writePrecision 17
     setEntry "$d/constant/sphProperties" density "{ tolerance 1e-12; maxIterations 25; $2 }"
@@ -114,6 +128,24 @@ then
     [ "$ok" = 1 ] && pass "$msg" || fail "$msg"
 else
     fail "parallel minH run (see $p/log.*)"
+fi
+
+# 5. The tutorial's set-up at dx 0.04 (minH 0.04): relaxed (84 s of damped
+# dynamics, 12 061 steps), then half a period.  Measured: spurious velocity
+# 4.1e-6 s0 omega (0.234 from the lattice with the same floor), depth L1
+# 1.42e-2 (the relaxed lake's shape against the exact one: 5.1e-3 at dx
+# 0.02), energy drift 1.4e-5 at maxCo 0.15, 418 steps
+relaxed="$runDir/basin/relaxed"
+if basin "$relaxed" "minH 0.04; minHBlend 0.3;" relaxed
+then
+    (cd "$relaxed" && runApplication vhSPHFoam) || fail "relaxed run (see $relaxed/log.*)"
+    read svR l1R eR sR nR <<< "$(figures "$relaxed")"
+    conv=$(grep -c "(converged)" "$relaxed/log.sphSetParticles")
+    ok=$(/usr/bin/python3 -c "print(int($conv == 1 and $svR < 2e-5 and $svR < 1e-3*$svC and $l1R < 2e-2 and $eR < 2.5e-5))")
+    msg="the tutorial's set-up at dx 0.04 (the lens relaxed, then moved): relaxation converged ($conv), largest spurious velocity $svR s0 omega (bars 2e-5 and 1e-3 of the lattice's $svC), depth L1 $l1R (bar 2e-2), energy drift $eR (bar 2.5e-5), $sR steps"
+    [ "$ok" = 1 ] && pass "$msg" || fail "$msg"
+else
+    fail "the tutorial's relaxed set-up at dx 0.04 (see $relaxed/log.sphSetParticles)"
 fi
 
 # 4. Bounds that are never reached change nothing, bit for bit (1-D basin,

@@ -88,6 +88,7 @@ Description
 #include "latticeMasses.H"
 #include "massCorrection.H"
 #include "sphRelaxation.H"
+#include "floatingPointTraps.H"
 #include "wallParticles.H"
 #include "sphCloudIO.H"
 
@@ -111,6 +112,14 @@ int main(int argc, char *argv[])
 
     const sphCaseInput input(mesh);
     autoPtr<sphModel> modelPtr(input.newModel());
+
+    // The model runs here too (the lattice's masses, massIterations, the
+    // relaxation): a trap would stop it at a harmless exception of a SIMD
+    // lane (floatingPointTraps.H)
+    floatingPointTrapsOff
+    (
+        "the checks of the set-up (the relaxation checks each of its steps)"
+    );
     const sphModel& model = *modelPtr;
     const label dim = model.dim();
     const scalar rhoW =

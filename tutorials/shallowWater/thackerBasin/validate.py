@@ -35,10 +35,14 @@ sys.path.insert(0, here)
 import thacker as T  # noqa: E402
 import vhsphcase  # noqa: E402
 
-BARS = {"L1": 7.5e-4, "shoreline": 1.5e-2, "centre": 3e-6, "amplitude": 2.5e-6,
-        "spuriousVelocity": 0.08, "energyDrift": 5.5e-6}
-BARS2D = {"L1": 9e-3, "shoreline": 4e-2, "centre": 1.3e-6, "amplitude": 1.5e-6,
-          "spuriousVelocity": 1.7, "energyDrift": 3.5e-6}
+# (both from the relaxed lens, 2026-12-25: 1-D 9.1e-5, 8.1e-3 m, 2.0e-6 m,
+# 1.6e-6, 4.0e-6, 3.6e-6; 2-D 5.1e-3, 0.033 m, 1.0-2.2e-6 m, 1.8-4.4e-6,
+# 2.6-4.6e-6, 3.6e-6. From the unrelaxed lattice the spurious velocity was
+# 0.054 and 1.14)
+BARS = {"L1": 1.4e-4, "shoreline": 1.2e-2, "centre": 3e-6, "amplitude": 2.5e-6,
+        "spuriousVelocity": 1e-5, "energyDrift": 5.5e-6}
+BARS2D = {"L1": 7.5e-3, "shoreline": 5e-2, "centre": 3.3e-6, "amplitude": 6.6e-6,
+          "spuriousVelocity": 1e-5, "energyDrift": 5.5e-6}
 
 
 def energies(case):
@@ -111,7 +115,7 @@ def main():
     r["periods"] = float(times[-1]/T.PERIOD)
     n = len(c.cloud(c.times()[0], ["mass"])["mass"])
     print("thackerBasin, %d-D (%d particles, %.2f periods of %.4f s): depth L1 max %.3e, shoreline error max %.4f m,"
-          " centre error max %.2e m, amplitude change %.2e of s0, spurious velocity max %.3f of s0 omega,"
+          " centre error max %.2e m, amplitude change %.2e of s0, spurious velocity max %.2e of s0 omega,"
           " energy drift %.2e of the largest kinetic energy (kinetic energy at most %.4f of it)"
           % (dim, n, r["periods"], T.PERIOD, max(r["L1"]), max(r["shoreline"]), max(r["centre"]),
              r["amplitude"], max(r["spuriousVelocity"]), r["energyDrift"], r["kineticMaxRatio"]))

@@ -6,7 +6,7 @@
 
 #include "sphCase.H"
 #include "OSspecific.H"
-#include "sigFpe.H"
+#include "floatingPointTraps.H"
 #include "PstreamBuffers.H"
 #include "PstreamReduceOps.H"
 #include "Map.H"
@@ -48,13 +48,9 @@ Foam::sphCase::sphCase(Time& runTime, const fvMesh& mesh)
 {
     // The nonFinite check reports NaN and Inf with the particle and writes
     // the state before them; a floating-point trap (FOAM_SIGFPE) would end
-    // the run at the first overflow with a stack trace and no write
-    if (sigFpe::active())
-    {
-        sigFpe::unset();
-        Info<< "Floating-point traps off: NaN and Inf are caught by the"
-            << " nonFinite check of constant/sphProperties" << nl << endl;
-    }
+    // the run at the first overflow, or at a harmless exception of a SIMD
+    // lane, with a stack trace and no write
+    floatingPointTrapsOff("the nonFinite check of constant/sphProperties");
 
     // Crossings only reported: particles behind a gamma wall are put back
     model_->setReflectCrossings

@@ -10,6 +10,7 @@
 #include "Random.H"
 #include "sphWalls.H"
 #include "particleRelations.H"
+#include "finiteValues.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -27,7 +28,8 @@ Foam::sphRelaxation::sphRelaxation(const dictionary& dict)
     quenchDamping_
     (
         sphDict::getPositiveOrDefault(dict, "quenchDamping", 0.05)
-    )
+    ),
+    dictName_(dict.name())
 {
     sphDict::checkKeywords
     (
@@ -102,6 +104,28 @@ Foam::label keepClear(Foam::sphModel& model)
     return returnReduce(nMoved, sumOp<label>());
 }
 
+//- The first local particle with a state that is not finite (-1 if none),
+//- and which field
+Foam::label firstNonFinite(const Foam::sphCloud& cloud, Foam::word& field)
+{
+    using namespace Foam;
+    for (label i = 0; i < cloud.nLocal(); ++i)
+    {
+        field =
+            !isFiniteValue(cloud.position[i]) ? "position"
+          : !isFiniteValue(cloud.velocity[i]) ? "velocity"
+          : !isFiniteValue(cloud.acceleration[i]) ? "acceleration"
+          : !isFiniteValue(cloud.density[i]) ? "density"
+          : !isFiniteValue(cloud.smoothingLength[i]) ? "smoothing length"
+          : "";
+        if (!field.empty())
+        {
+            return i;
+        }
+    }
+    return -1;
+}
+
 } // End anonymous namespace
 
 
@@ -111,18 +135,6 @@ Foam::sphRelaxation::result Foam::sphRelaxation::relax(sphModel& model) const
 {
     sphCloud& cloud = model.cloud();
     result r;
-
-    // Measured in 2-D; the 1-D lakes over a bed relax with it
-    if (model.dim() > 1 && model.kernel().type() == "cubicSpline")
-    {
-        WarningInFunction
-            << "relaxation in system/sphSetParticlesDict with kernel"
-            << " cubicSpline (constant/sphProperties): the cubic spline's"
-            << " minimum of the energy pairs the particles (on a periodic"
-            << " square lattice at hRatio 1.3 the mean distance to the"
-            << " nearest particle fell to 0.45 dx), and the relaxation may"
-            << " not converge; kernel wendlandC2 relaxes to rest" << endl;
-    }
 
     cloud.velocity = Zero;
     model.distribute(true);
@@ -197,6 +209,28 @@ Foam::sphRelaxation::result Foam::sphRelaxation::relax(sphModel& model) const
         r.time += dt;
         ++r.steps;
 
+        // NaN or Inf (the floating-point traps are off): named, not written
+        {
+            word field;
+            const label bad = firstNonFinite(cloud, field);
+            if (returnReduce(bad >= 0, orOp<bool>()))
+            {
+                if (bad >= 0)
+                {
+                    Pout<< "    particle " << cloud.id[bad] << " (origId) at "
+                        << cloud.position[bad] << ": its " << field
+                        << " is not finite" << endl;
+                }
+                FatalErrorInFunction
+                    << "The relaxation (" << dictName_ << ") went wrong at"
+                    << " its step " << r.steps << ", t = " << r.time
+                    << " s: a particle's state is not finite (above);"
+                    << " lower its maxCo (" << maxCo_ << "), or look at the"
+                    << " regions, the walls and the bed" << nl
+                    << exit(FatalError);
+            }
+        }
+
         const label n = cloud.nLocal();
         scalar power = 0, v2 = 0, f2 = 0;
         for (label i = 0; i < n; ++i)
@@ -257,6 +291,23 @@ Foam::sphRelaxation::result Foam::sphRelaxation::relax(sphModel& model) const
         {
             break;
         }
+    }
+
+    // Measured in 2-D; the 1-D lakes over a bed relax with it (and the 2-D
+    // Thacker lens, to 2e-7 of the wave speed in 84 s)
+    if
+    (
+        !r.converged && model.dim() > 1
+     && model.kernel().type() == "cubicSpline"
+    )
+    {
+        WarningInFunction
+            << "relaxation in system/sphSetParticlesDict did not converge,"
+            << " with kernel cubicSpline (constant/sphProperties): the cubic"
+            << " spline's minimum of the energy pairs the particles (on a"
+            << " periodic square lattice at hRatio 1.3 the mean distance to"
+            << " the nearest particle fell to 0.45 dx); kernel wendlandC2"
+            << " relaxes to rest" << endl;
     }
 
     // None on a wall: a particle the relaxation brought to a mirror (the

@@ -92,6 +92,9 @@ class sphRelaxation
         const scalar quenchTime_;
         const scalar quenchDamping_;
 
+        //- The dictionary's name (file and entry), for the messages
+        const fileName dictName_;
+
 
 public:
 
