@@ -209,7 +209,8 @@ int main(int argc, char *argv[])
         filled.setVelocities(cloud, regions);
     }
 
-    // Inside the mesh
+    // Finite (the traps are off), and inside the mesh
+    sphSetupChecks::checkFinite(cloud);
     const labelList cells
     (
         sphSetupChecks::cellsInMesh(mesh, cloud, filled, regions, regionsDict)

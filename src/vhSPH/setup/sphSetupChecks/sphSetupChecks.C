@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "sphSetupChecks.H"
+#include "finiteValues.H"
 #include "sphCellLocator.H"
 #include "machineMemory.H"
 #include "SubList.H"
@@ -130,6 +131,30 @@ void Foam::sphSetupChecks::checkNotEmpty
         FatalIOErrorInFunction(setDict)
             << "The regions hold no lattice site of spacing " << settings.dx()
             << nl << exit(FatalIOError);
+    }
+}
+
+
+void Foam::sphSetupChecks::checkFinite(const sphCloud& cloud)
+{
+    forAll(cloud.position, i)
+    {
+        const char* field =
+            !isFiniteValue(cloud.position[i]) ? "position"
+          : !isFiniteValue(cloud.velocity[i]) ? "velocity"
+          : !isFiniteValue(cloud.mass[i]) ? "mass"
+          : !isFiniteValue(cloud.density[i]) ? "density"
+          : nullptr;
+        if (field)
+        {
+            FatalErrorInFunction
+                << "Particle " << i << " (origId " << cloud.id[i] << ") has a "
+                << field << " that is not finite (position "
+                << cloud.position[i] << ", mass " << cloud.mass[i]
+                << ", density " << cloud.density[i] << "): nothing is"
+                << " written; look at the regions, massIterations and the bed"
+                << " of the set-up" << nl << exit(FatalError);
+        }
     }
 }
 

@@ -88,6 +88,11 @@ public:
             const filledSites& filled
         );
 
+        //- Every particle's position, velocity, mass and density finite
+        //- (the floating-point traps are off: floatingPointTraps.H); a
+        //- FatalError naming the first that is not, and its field
+        static void checkFinite(const sphCloud& cloud);
+
         //- The mesh cell of each particle; FatalIOError on the region of a
         //- particle outside the mesh
         static labelList cellsInMesh
