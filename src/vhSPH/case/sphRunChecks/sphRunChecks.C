@@ -515,20 +515,32 @@ void Foam::sphRunChecks::checkNeighbours
 }
 
 
-void Foam::sphRunChecks::checkStep
+
+Foam::wordList Foam::sphRunChecks::nonFiniteFields
 (
-    const sphModel& model,
-    const boundBox& meshBounds,
-    const word& timeName,
-    DynamicList<fault>& faults
+    const sphCloud& cloud,
+    const label i
 )
 {
-    const sphCloud& cloud = model.cloud();
-    const sphModel::stepStatistics& st = model.statistics();
-    const label n = cloud.size();
+    wordList bad;
+    if (!isFiniteValue(cloud.position[i])) bad.append("position");
+    if (!isFiniteValue(cloud.velocity[i])) bad.append("U");
+    if (!isFiniteValue(cloud.acceleration[i])) bad.append("acceleration");
+    if (!isFiniteValue(cloud.density[i]) || !(cloud.density[i] > 0))
+    {
+        bad.append("rho");
+    }
+    if (!isFiniteValue(cloud.pressure[i])) bad.append("p");
+    return bad;
+}
 
-    // Non-finite values: the first particle with one (a parallel scan),
-    // then what is wrong with it
+
+Foam::label Foam::sphRunChecks::firstNonFinite
+(
+    const sphCloud& cloud,
+    const label n
+)
+{
     label firstBad = n;
     #pragma omp parallel for schedule(static) reduction(min:firstBad)
     for (label i = 0; i < n; ++i)
@@ -545,35 +557,42 @@ void Foam::sphRunChecks::checkStep
             firstBad = min(firstBad, i);
         }
     }
-    for (label i = firstBad; i < n; ++i)
+    return firstBad;
+}
+
+
+void Foam::sphRunChecks::checkStep
+(
+    const sphModel& model,
+    const boundBox& meshBounds,
+    const word& timeName,
+    DynamicList<fault>& faults
+)
+{
+    const sphCloud& cloud = model.cloud();
+    const sphModel::stepStatistics& st = model.statistics();
+    const label n = cloud.size();
+
+    // Non-finite values: the first particle with one, and what is wrong
+    // with it
+    const label i = firstNonFinite(cloud, n);
+    if (i < n)
     {
-        wordList bad;
-        if (!isFiniteValue(cloud.position[i])) bad.append("position");
-        if (!isFiniteValue(cloud.velocity[i])) bad.append("U");
-        if (!isFiniteValue(cloud.acceleration[i])) bad.append("acceleration");
-        if (!isFiniteValue(cloud.density[i]) || !(cloud.density[i] > 0))
+        const wordList bad(nonFiniteFields(cloud, i));
+        std::string fields;
+        forAll(bad, k)
         {
-            bad.append("rho");
+            fields += (k ? ", " : "") + bad[k];
         }
-        if (!isFiniteValue(cloud.pressure[i])) bad.append("p");
-        if (bad.size())
-        {
-            std::string fields;
-            forAll(bad, k)
-            {
-                fields += (k ? ", " : "") + bad[k];
-            }
-            OStringStream os;
-            os  << "Particle " << cloud.id[i] << " has a non-finite or"
-                << " non-positive value of " << fields.c_str() << " at time "
-                << timeName << ": position " << cloud.position[i]
-                << ", U " << cloud.velocity[i]
-                << ", acceleration " << cloud.acceleration[i]
-                << ", rho " << cloud.density[i]
-                << ", p " << cloud.pressure[i];
-            faults.append({nonFinite_, os.str()});
-            break;
-        }
+        OStringStream os;
+        os  << "Particle " << cloud.id[i] << " has a non-finite or"
+            << " non-positive value of " << fields.c_str() << " at time "
+            << timeName << ": position " << cloud.position[i]
+            << ", U " << cloud.velocity[i]
+            << ", acceleration " << cloud.acceleration[i]
+            << ", rho " << cloud.density[i]
+            << ", p " << cloud.pressure[i];
+        faults.append({nonFinite_, os.str()});
     }
 
     // Density solution

@@ -175,6 +175,20 @@ public:
 
         // After a step
 
+            //- The first of the cloud's first n particles with a position,
+            //- velocity, acceleration, density or pressure that is not
+            //- finite, or a density not positive (n if none; a parallel
+            //- scan)
+            static label firstNonFinite(const sphCloud& cloud, const label n);
+
+            //- Which of those of particle i are (position, U, acceleration,
+            //- rho, p)
+            static wordList nonFiniteFields
+            (
+                const sphCloud& cloud,
+                const label i
+            );
+
             //- Non-finite values, the density solution, walls, the mesh
             void checkStep
             (

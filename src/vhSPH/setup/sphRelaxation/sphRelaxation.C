@@ -10,7 +10,7 @@
 #include "Random.H"
 #include "sphWalls.H"
 #include "particleRelations.H"
-#include "finiteValues.H"
+#include "sphRunChecks.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -104,28 +104,6 @@ Foam::label keepClear(Foam::sphModel& model)
     return returnReduce(nMoved, sumOp<label>());
 }
 
-//- The first local particle with a state that is not finite (-1 if none),
-//- and which field
-Foam::label firstNonFinite(const Foam::sphCloud& cloud, Foam::word& field)
-{
-    using namespace Foam;
-    for (label i = 0; i < cloud.nLocal(); ++i)
-    {
-        field =
-            !isFiniteValue(cloud.position[i]) ? "position"
-          : !isFiniteValue(cloud.velocity[i]) ? "velocity"
-          : !isFiniteValue(cloud.acceleration[i]) ? "acceleration"
-          : !isFiniteValue(cloud.density[i]) ? "density"
-          : !isFiniteValue(cloud.smoothingLength[i]) ? "smoothing length"
-          : "";
-        if (!field.empty())
-        {
-            return i;
-        }
-    }
-    return -1;
-}
-
 } // End anonymous namespace
 
 
@@ -211,15 +189,19 @@ Foam::sphRelaxation::result Foam::sphRelaxation::relax(sphModel& model) const
 
         // NaN or Inf (the floating-point traps are off): named, not written
         {
-            word field;
-            const label bad = firstNonFinite(cloud, field);
-            if (returnReduce(bad >= 0, orOp<bool>()))
+            const label nL = cloud.nLocal();
+            const label bad = sphRunChecks::firstNonFinite(cloud, nL);
+            if (returnReduce(bad < nL, orOp<bool>()))
             {
-                if (bad >= 0)
+                if (bad < nL)
                 {
                     Pout<< "    particle " << cloud.id[bad] << " (origId) at "
-                        << cloud.position[bad] << ": its " << field
-                        << " is not finite" << endl;
+                        << cloud.position[bad] << ": "
+                        << sphDict::joinWords
+                           (
+                               sphRunChecks::nonFiniteFields(cloud, bad)
+                           ).c_str()
+                        << " not finite (or rho not positive)" << endl;
                 }
                 FatalErrorInFunction
                     << "The relaxation (" << dictName_ << ") went wrong at"

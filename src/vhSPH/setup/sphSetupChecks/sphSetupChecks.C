@@ -6,6 +6,8 @@
 
 #include "sphSetupChecks.H"
 #include "finiteValues.H"
+#include "sphRunChecks.H"
+#include "sphDictionaryChecks.H"
 #include "sphCellLocator.H"
 #include "machineMemory.H"
 #include "SubList.H"
@@ -137,23 +139,25 @@ void Foam::sphSetupChecks::checkNotEmpty
 
 void Foam::sphSetupChecks::checkFinite(const sphCloud& cloud)
 {
+    // The solver's test after a step, and the masses (which the solver
+    // checks as it reads them)
     forAll(cloud.position, i)
     {
-        const char* field =
-            !isFiniteValue(cloud.position[i]) ? "position"
-          : !isFiniteValue(cloud.velocity[i]) ? "velocity"
-          : !isFiniteValue(cloud.mass[i]) ? "mass"
-          : !isFiniteValue(cloud.density[i]) ? "density"
-          : nullptr;
-        if (field)
+        wordList bad(sphRunChecks::nonFiniteFields(cloud, i));
+        if (!isFiniteValue(cloud.mass[i]))
+        {
+            bad.append("mass");
+        }
+        if (bad.size())
         {
             FatalErrorInFunction
-                << "Particle " << i << " (origId " << cloud.id[i] << ") has a "
-                << field << " that is not finite (position "
-                << cloud.position[i] << ", mass " << cloud.mass[i]
-                << ", density " << cloud.density[i] << "): nothing is"
-                << " written; look at the regions, massIterations and the bed"
-                << " of the set-up" << nl << exit(FatalError);
+                << "Particle " << i << " (origId " << cloud.id[i] << "): "
+                << sphDict::joinWords(bad).c_str() << " not finite (or rho"
+                << " not positive): position " << cloud.position[i]
+                << ", mass " << cloud.mass[i] << ", density "
+                << cloud.density[i] << "; nothing is written: look at the"
+                << " regions, massIterations and the bed of the set-up" << nl
+                << exit(FatalError);
         }
     }
 }

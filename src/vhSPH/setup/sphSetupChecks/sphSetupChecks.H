@@ -88,9 +88,10 @@ public:
             const filledSites& filled
         );
 
-        //- Every particle's position, velocity, mass and density finite
-        //- (the floating-point traps are off: floatingPointTraps.H); a
-        //- FatalError naming the first that is not, and its field
+        //- Every particle's fields as the solver checks them after a step
+        //- (sphRunChecks::nonFiniteFields), and its mass, finite (the
+        //- floating-point traps are off: floatingPointTraps.H); a
+        //- FatalError naming the first that is not, and its fields
         static void checkFinite(const sphCloud& cloud);
 
         //- The mesh cell of each particle; FatalIOError on the region of a
