@@ -1,8 +1,9 @@
 #!/bin/bash
 # Bed elevation, fast variants of lakeAtRest and thackerBasin: the 1-D bump,
-# step and smoothed step relaxed to rest and run for 5 s (the smoothed
-# step's eta converging at order 2 with dx, the sharp step's not, the
-# bump's at order 1), the 2-D hill at dx = 0.2 for
+# step, smoothed step and the step seen through the kernel (bed.sampling
+# kernel) relaxed to rest and run for 5 s (the smoothed step's eta
+# converging at order 2 with dx, the sharp step's not, the kernel's a
+# quarter of it at most, the bump's at order 1), the 2-D hill at dx = 0.2 for
 # 5 s (max |u|/sqrt(g d), max |eta - eta0|/d against bars), Thacker's lens
 # for one period (depth L1, shoreline, centre, energy drift), massIterations
 # (the density solution reproduces the prescribed depth); the still lake
@@ -13,24 +14,26 @@
 
 tut="$VHSPH_TOP/tutorials/shallowWater"
 lake="$runDir/shallowWater/lakeAtRest"
-for c in bump step stepSmoothed hill
+for c in bump step stepSmoothed stepKernel hill
 do
     newCase shallowWater/lakeAtRest/$c "$lake/$c"
-    /usr/bin/python3 "$tut/lakeAtRest/makeBed.py" "$lake/$c" ${c%Smoothed}
+    bed=${c%Smoothed}
+    /usr/bin/python3 "$tut/lakeAtRest/makeBed.py" "$lake/$c" ${bed%Kernel}
 done
 cp "$tut"/lakeAtRest/*.py "$lake/"
 setEntry "$lake/bump/system/controlDict" endTime 5
 setEntry "$lake/step/system/controlDict" endTime 5
 setEntry "$lake/stepSmoothed/system/controlDict" endTime 5
+setEntry "$lake/stepKernel/system/controlDict" endTime 5
 setEntry "$lake/hill/system/sphSetParticlesDict" dx 0.2
 setEntry "$lake/hill/system/controlDict" endTime 5
-for c in bump step stepSmoothed hill
+for c in bump step stepSmoothed stepKernel hill
 do
     solve "$lake/$c" || exit 1
 done
 grep -q "(converged)" "$lake/bump/log.sphSetParticles" \
     && pass "the bump's relaxation converges" || fail "the bump's relaxation does not converge"
-/usr/bin/python3 "$lake/validate.py" --dir "$lake" bump step stepSmoothed
+/usr/bin/python3 "$lake/validate.py" --dir "$lake" bump step stepSmoothed stepKernel
 
 # A smoothed bed step is balanced to O(h^2): eta at dx 0.05 and 0.025 (2 s)
 # falls by more than 3 (1.59e-3, 4.3e-4 measured: order 1.9), where the
@@ -38,13 +41,14 @@ grep -q "(converged)" "$lake/bump/log.sphSetParticles" \
 # (b' jumps at x = 8, 12), falls by more than 1.5 and below issue 14's
 # 1e-3 at dx 0.025 (over 10 s: 1.05e-3, 5.0e-4, and 2.9e-4 at dx 0.0125)
 conv="$runDir/stepConvergence"
-for c in stepSmoothed step bump
+for c in stepSmoothed step stepKernel bump
 do
     for dx in 0.05 0.025
     do
         d="$conv/$c-$dx/lake"
         newCase shallowWater/lakeAtRest/$c "$d/$c"
         bed=${c%Smoothed}
+        bed=${bed%Kernel}
         /usr/bin/python3 "$tut/lakeAtRest/makeBed.py" "$d/$c" $bed
         cp "$tut"/lakeAtRest/*.py "$d/"
         setEntry "$d/$c/system/controlDict" endTime 2
@@ -55,17 +59,28 @@ done
 /usr/bin/python3 - "$conv" <<'PY'
 import json, math, sys
 e = {}
-for c in ("stepSmoothed", "step", "bump"):
+for c in ("stepSmoothed", "step", "stepKernel", "bump"):
     for dx in ("0.05", "0.025"):
         try:
-            e[c, dx] = json.load(open("%s/%s-%s/lake/validation.json" % (sys.argv[1], c, dx)))[c]["max_eta"]
+            r = json.load(open("%s/%s-%s/lake/validation.json" % (sys.argv[1], c, dx)))[c]
+            e[c, dx] = r["max_eta"]
+            e[c + "Away", dx] = r.get("max_etaAway", float("nan"))
         except (OSError, KeyError, ValueError):
-            e[c, dx] = float("nan")
+            e[c, dx] = e[c + "Away", dx] = float("nan")
 for c, want in (("stepSmoothed", True), ("step", False)):
     r = e[c, "0.05"]/e[c, "0.025"]
     ok = (r > 3) == want if math.isfinite(r) else False
     print("%s 15-bed: %s, max |eta - eta0|/d at dx 0.05 and 0.025 (2 s): %.3e, %.3e, ratio %.2f (%s 3)"
           % ("PASS" if ok else "FAIL", c, e[c, "0.05"], e[c, "0.025"], r, "above" if want else "not above"))
+# The sharp step seen through the kernel (bed.sampling kernel): at the step
+# below 0.04 and a quarter of the point bed's at both dx (2.66e-2 and
+# 2.70e-2 against 0.175 and 0.165: it does not converge there either), away
+# from it below 3e-3 (1.92e-3, 1.89e-3; the point bed's 8.5e-3)
+for dx in ("0.05", "0.025"):
+    k, p, a = e["stepKernel", dx], e["step", dx], e["stepKernelAway", dx]
+    ok = k < 0.04 and k < 0.25*p and a < 3e-3
+    print("%s 15-bed: stepKernel at dx %s (2 s): max |eta - eta0|/d %.3e at the step (below 0.04 and a quarter of the point bed's %.3e), %.3e away from it (below 3e-3)"
+          % ("PASS" if ok else "FAIL", dx, k, p, a))
 r = e["bump", "0.05"]/e["bump", "0.025"]
 ok = math.isfinite(r) and r > 1.5 and e["bump", "0.025"] < 1e-3
 print("%s 15-bed: bump, max |eta - eta0|/d at dx 0.05 and 0.025 (2 s): %.3e, %.3e, ratio %.2f (above 1.5, below 1e-3 at 0.025)"

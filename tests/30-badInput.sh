@@ -486,6 +486,16 @@ badRun "bed point list: a point given twice" vhSPHFoam "bed\.xyz" "line 3.*given
 newMistake "$b1"; setEntry "$props" bed "{ type rastr; file \"constant/bed.asc\"; }"
 badRun "sphProperties: bed type rastr (unknown)" vhSPHFoam sphProperties "rastr"
 
+# How the particles see the bed (bedSampling): an unknown sampling, a
+# quadrature spacing out of range
+newMistake "$b1"; bedFile bed.asc "${ascHeader}0 0 0\n"
+setEntry "$props" bed.sampling kernal
+badRun "sphProperties: bed sampling kernal (unknown)" vhSPHFoam sphProperties "sampling.*kernal"
+newMistake "$b1"; bedFile bed.asc "${ascHeader}0 0 0\n"
+setEntry "$props" bed.sampling kernel
+setEntry "$props" bed.samplingSpacing 0
+badRun "sphProperties: bed samplingSpacing 0" vhSPHFoam sphProperties "samplingSpacing"
+
 # A bed surface (triSurface, read by OpenFOAM's readers): facets over x in
 # [x0, x1], y in [-1, 1] as an ASCII STL
 stlStrip()

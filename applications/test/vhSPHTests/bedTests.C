@@ -523,18 +523,19 @@ TEST_CASE("forces with a bed are the exact gradient of the energy", "[bed][force
 
     for (const word& hMode : {word("variable"), word("constant")})
     {
-        SECTION("1-D raster, " + hMode)
+        for (const std::string& sampling : {std::string(""), std::string(" sampling kernel;")})
+        SECTION("1-D raster," + sampling + " " + hMode)
         {
             testModel tm
             (
-                swProps(1, hMode, "type raster; file \"" + dir + "/line.asc\";"),
+                swProps(1, hMode, "type raster; file \"" + dir + "/line.asc\";" + sampling),
                 "left { type plane; point (0 0 0); normal (1 0 0); boundary mirror; }",
                 vector(0, 0, -9.81), bounds
             );
             fillLattice(tm.cloud(), 1, labelVector(30, 1, 1), dx, 800, 0.2);
             const scalar err =
                 forceEnergyMismatch(tm, labelList({0, 1, 2, 7, 15, 29}), 1e-4*dx);
-            WARN("1-D raster bed, mirror wall, " << hMode
+            WARN("1-D raster bed," << sampling << " mirror wall, " << hMode
                 << ": max |FD - T|/max|T| = " << err);
         }
         for
@@ -542,6 +543,7 @@ TEST_CASE("forces with a bed are the exact gradient of the energy", "[bed][force
             const std::string& bed :
             {
                 std::string("type raster; file \"" + dir + "/bump.asc\";"),
+                std::string("type raster; file \"" + dir + "/bump.asc\"; sampling kernel;"),
                 std::string("type triSurface; file \"" + dir + "/bump.stl\"; cellSize 0.02;"),
                 std::string("type plane; gradient (0.1 -0.2 0); elevation 0.3;")
             }

@@ -647,7 +647,7 @@ TEST_CASE("the pair viscosity in the force loop equals the separate loop", "[vis
     const scalar pFused = tm().interactions().internalForces
     (
         c, tm().search(), tm().ghosts(), tm().contacts(), tm().correction(),
-        aFused, rateFused, av
+        aFused, rateFused, scalarList(), av
     );
 
     vectorField aSplit(c.size());
@@ -655,7 +655,7 @@ TEST_CASE("the pair viscosity in the force loop equals the separate loop", "[vis
     tm().interactions().internalForces
     (
         c, tm().search(), tm().ghosts(), tm().contacts(), tm().correction(),
-        aSplit, rateSplit
+        aSplit, rateSplit, scalarList()
     );
     const scalar pSplit = tm().interactions().artificialViscosity
     (

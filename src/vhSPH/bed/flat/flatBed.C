@@ -28,7 +28,7 @@ Foam::flatBed::flatBed
 :
     sphBed(dict, dim)
 {
-    sphDict::checkKeywords(dict, {"type"});
+    sphDict::checkKeywords(dict, {"type", "sampling", "samplingSpacing"});
 }
 
 

@@ -31,7 +31,11 @@ Foam::planeBed::planeBed
     origin_(dict.getOrDefault<point>("origin", Zero)),
     gradient_(dict.get<vector>("gradient"))
 {
-    sphDict::checkKeywords(dict, {"type", "gradient", "elevation", "origin"});
+    sphDict::checkKeywords
+    (
+        dict,
+        {"type", "gradient", "elevation", "origin", "sampling", "samplingSpacing"}
+    );
     if (mag(gradient_.z()) > 0 || (dim < 2 && mag(gradient_.y()) > 0))
     {
         WarningInFunction

@@ -53,7 +53,8 @@ Foam::rasterBed::rasterBed
 {
     sphDict::checkKeywords
     (
-        dict, {"type", "file", "format", "scale", "offset", "smoothing"}
+        dict, {"type", "file", "format", "scale", "offset", "smoothing",
+            "sampling", "samplingSpacing"}
     );
     file_ = caseFile("file");
     const word guess(formatOf(file_));

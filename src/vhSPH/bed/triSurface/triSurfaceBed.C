@@ -32,7 +32,11 @@ Foam::triSurfaceBed::triSurfaceBed
     nTriangles_(0),
     grid_()
 {
-    sphDict::checkKeywords(dict, {"type", "file", "cellSize", "smoothing"});
+    sphDict::checkKeywords
+    (
+        dict,
+        {"type", "file", "cellSize", "smoothing", "sampling", "samplingSpacing"}
+    );
     grid_ = sample(domain, sphDict::getPositive(dict, "cellSize"));
     const scalar sigma = sphDict::getNonNegativeOrDefault(dict, "smoothing", 0);
     if (sigma > 0)

@@ -70,6 +70,10 @@ Foam::sphCase::sphCase(Time& runTime, const fvMesh& mesh)
         << "    equation of state   " << model.eos().type() << nl
         << "    dissipation         " << model.dissipation().description().c_str() << nl
         << "    bed                 " << model.bed().description().c_str() << nl;
+    if (!model.bed().flat())
+    {
+        Info<< "    bed seen            " << model.bedSampler().description().c_str() << nl;
+    }
     if (model.friction().active())
     {
         Info<< "    bed friction        " << model.friction().description().c_str() << nl;

@@ -215,7 +215,8 @@ public:
         //- cloud.density; sets density, smoothingLength, beta, wallGamma,
         //- nNeighbours, densityIterations.  (Whether h grew past the lists
         //- is the caller's to check: sphModel, which knows which densities
-        //- it prescribes.)
+        //- it prescribes.)  When hSlope is sized, dh/drho of each local
+        //- particle goes into it (0 where h is held: constant h, a bound)
         virtual densityStatistics solveDensity
         (
             sphCloud& cloud,
@@ -223,14 +224,19 @@ public:
             const sphGhosts& ghosts,
             const wallContacts& contacts,
             const wallCorrection& correction,
-            const densityControls& controls
+            const densityControls& controls,
+            UList<scalar>& hSlope
         ) const = 0;
 
         //- Acceleration from the internal and wall forces, -T_I/m_I
         //- (eqs. 41-42), set into accel; density rate (25) into rhoDot,
         //- both with the cloud's velocity.  Needs pressure and beta in the
-        //- cloud.  With an active pair viscosity its acceleration is added
-        //- in the same loop, and its dissipation rate returned (else 0).
+        //- cloud.  potentialQ, when sized (the halo included), is a
+        //- potential's part of dE/drho_I per unit mass beside p_I/rho_I^2
+        //- (the bed averaged over the kernel, bedSampling):
+        //- Q_I = beta_I (p_I/rho_I^2 + potentialQ_I).  With an active pair
+        //- viscosity its acceleration is added in the same loop, and its
+        //- dissipation rate returned (else 0).
         virtual scalar internalForces
         (
             const sphCloud& cloud,
@@ -240,6 +246,7 @@ public:
             const wallCorrection& correction,
             vectorField& accel,
             scalarField& rhoDot,
+            const UList<scalar>& potentialQ,
             const pairViscosity& viscosity = pairViscosity()
         ) const = 0;
 

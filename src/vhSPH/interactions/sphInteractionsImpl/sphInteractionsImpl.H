@@ -179,7 +179,8 @@ public:
             const sphGhosts& ghosts,
             const wallContacts& contacts,
             const wallCorrection& correction,
-            const densityControls& controls
+            const densityControls& controls,
+            UList<scalar>& hSlope
         ) const;
 
         virtual scalar internalForces
@@ -191,6 +192,7 @@ public:
             const wallCorrection& correction,
             vectorField& accel,
             scalarField& rhoDot,
+            const UList<scalar>& potentialQ,
             const pairViscosity& viscosity
         ) const;
 

@@ -95,9 +95,11 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
     const sphGhosts& ghosts,
     const wallContacts& contacts,
     const wallCorrection& correction,
-    const densityControls& controls
+    const densityControls& controls,
+    UList<scalar>& hSlope
 ) const
 {
+    const bool wantSlope = hSlope.size() > 0;
     const label n = cloud.size();
     const label nLocal = cloud.nLocal();
     const vectorField& x = cloud.position;
@@ -301,6 +303,12 @@ Foam::densityStatistics Foam::sphInteractionsImpl<Shape>::solveDensity
               ? 1/(Gamma*(1 - c) + c*(-hdGammadh/Dim + alpha/(rhoi*Dim)))
               : 1/(-hdGammadh/Dim + alpha/(rhoi*Dim));
             cappedFlag[i] = capped || (blend > 0 && c < 1);
+
+            // dh/drho: c times that of (8), -h/(d rho); 0 where h is held
+            if (wantSlope)
+            {
+                hSlope[i] = !variableH || capped ? 0 : -c*hi/(Dim*rhoi);
+            }
         }
     );
 

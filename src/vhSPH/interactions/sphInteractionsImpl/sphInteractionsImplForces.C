@@ -147,6 +147,7 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::internalForces
     const wallCorrection& correction,
     vectorField& accel,
     scalarField& rhoDot,
+    const UList<scalar>& potentialQ,
     const pairViscosity& viscosity
 ) const
 {
@@ -168,13 +169,15 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::internalForces
     accel.setSize(n);
     rhoDot.setSize(n);
 
-    // Q = beta p/rho^2 and 1/h
+    // Q = beta (p/rho^2 + a potential's dE/drho per unit mass) and 1/h
     scalarField Q(n);
     scalarField invH(n);
+    const bool potential = potentialQ.size() > 0;
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        Q[i] = cloud.beta[i]*cloud.pressure[i]/(rho[i]*rho[i]);
+        const scalar q = cloud.pressure[i]/(rho[i]*rho[i]);
+        Q[i] = cloud.beta[i]*(potential ? q + potentialQ[i] : q);
         invH[i] = 1/h[i];
     }
 

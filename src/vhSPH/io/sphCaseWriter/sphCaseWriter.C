@@ -49,12 +49,13 @@ void Foam::sphCaseWriter::write
 
     io_.beginWrite(timeName, runTime_.writeFormat());
 
-    // The bed at the particles written (for their free surface)
+    // The bed at the particles written (for their free surface), as they
+    // see it (bedSampling)
     scalarField bed;
     if (model.eos().isShallowWater() && !model.bed().flat())
     {
         bed.setSize(cloud.size());
-        model.bed().values(cloud.position, cloud.size(), bed);
+        model.bedAtParticles(cloud, cloud.size(), bed);
     }
     io_.writeCloud
     (

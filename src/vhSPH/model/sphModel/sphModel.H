@@ -81,6 +81,7 @@ SourceFiles
 #include "equationOfState.H"
 #include "sphDissipation.H"
 #include "sphBed.H"
+#include "bedSampling.H"
 #include "sphFriction.H"
 #include "sphWalls.H"
 #include "listReuse.H"
@@ -235,6 +236,16 @@ private:
 
         //- Periodic directions
         periodicBox periodic_;
+
+        //- How the particles see the bed (at the point or over the kernel)
+        bedSampling bedSampling_;
+
+        //- With the bed over the kernel: db~/dh and dh/drho at the local
+        //- particles, and the bed's part of dE/drho per unit mass,
+        //- g db~/dh dh/drho, with the halo (bedSampling)
+        scalarField bedDbdh_;
+        scalarField hSlope_;
+        scalarField bedQ_;
 
         //- The particles
         sphCloud cloud_;
@@ -460,6 +471,16 @@ public:
             const equationOfState& eos() const { return *eos_; }
             const sphDissipation& dissipation() const { return *dissipation_; }
             const sphBed& bed() const { return *bed_; }
+            const bedSampling& bedSampler() const { return bedSampling_; }
+
+            //- The bed as the particles of a cloud see it (at the point or
+            //- over their kernels), at its first n particles
+            void bedAtParticles
+            (
+                const sphCloud& cloud,
+                const label n,
+                UList<scalar>& b
+            ) const;
             const sphFriction& friction() const { return *friction_; }
             const sphWalls& walls() const { return walls_; }
             const contactBarrier& barrier() const { return barrier_; }

@@ -785,10 +785,14 @@ void Foam::sphModel::solveDensity()
     stats_.nRebuilds = 0;
     for (label attempt = 0; ; ++attempt)
     {
+        // dh/drho where the bed is seen over the kernel (its h-derivative)
+        const bool bedOverKernel =
+            bedSampling_.kernel() && !bed_->flat() && densityControls_.variableH;
+        hSlope_.setSize(bedOverKernel ? cloud_.size() : 0);
         stats_.density = interactions_->solveDensity
         (
             cloud_, search_, ghosts_, contacts_, *wallCorrection_,
-            densityControls_
+            densityControls_, hSlope_
         );
 
         // The buffers' densities (and h) are prescribed, not solved: the
@@ -934,8 +938,49 @@ void Foam::sphModel::evaluateBed()
         scopedTimer timer(times_.bed);
         bedGradient_.setSize(n);
         bedElevation_.setSize(n);
-        bed_->values(cloud_.position, n, bedElevation_, bedGradient_);
+        if (!bedSampling_.kernel())
+        {
+            bed_->values(cloud_.position, n, bedElevation_, bedGradient_);
+            bedQ_.clear();
+            return;
+        }
+
+        // Over the kernel: b~, grad b~ and db~/dh, and the bed's part of
+        // dE/drho_I per unit mass, g db~/dh dh/drho (bedSampling), with the
+        // halo's from their ranks
+        bedDbdh_.setSize(n);
+        bedSampling_.sample
+        (
+            *bed_, cloud_.position, cloud_.smoothingLength, n,
+            bedElevation_, bedGradient_, bedDbdh_
+        );
+        if (!densityControls_.variableH)
+        {
+            bedQ_.clear();      // constant h: no h-derivative
+            return;
+        }
+        bedQ_.setSize(cloud_.size());
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
+        {
+            bedQ_[i] = gBed_*bedDbdh_[i]*hSlope_[i];
+        }
+        if (parallel_)
+        {
+            halo_.fill(bedQ_, n);
+        }
     }
+}
+
+
+void Foam::sphModel::bedAtParticles
+(
+    const sphCloud& cloud,
+    const label n,
+    UList<scalar>& b
+) const
+{
+    bedSampling_.sample(*bed_, cloud.position, cloud.smoothingLength, n, b);
 }
 
 
@@ -948,7 +993,7 @@ void Foam::sphModel::computeAccelerations(const vectorField& U)
     const scalar pairPower = interactions_->internalForces
     (
         cloud_, search_, ghosts_, contacts_, *wallCorrection_,
-        cloud_.acceleration, cloud_.densityRate, pairVisc
+        cloud_.acceleration, cloud_.densityRate, bedQ_, pairVisc
     );
 
     dissipationRate_ =

@@ -1,0 +1,247 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+\*---------------------------------------------------------------------------*/
+
+#include "bedSampling.H"
+#include "sphDictionaryChecks.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::Enum<Foam::bedSampling::samplingType>
+Foam::bedSampling::samplingTypeNames
+({
+    { samplingType::point, "point" },
+    { samplingType::kernel, "kernel" },
+});
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::bedSampling::makeRule(const sphKernel& kernel)
+{
+    const scalar R = kernel.supportRadius();
+    const label nRings = max(label(1), label(std::round(R/spacing_)));
+    const scalar dr = R/nRings;
+    DynamicList<vector> s;
+    DynamicList<scalar> w;
+    // the golden angle: each ring turned against the one inside it
+    const scalar turn = constant::mathematical::pi*(3 - std::sqrt(5.0));
+    for (label k = 0; k < nRings; ++k)
+    {
+        const scalar r = (k + 0.5)*dr;     // the panel's midpoint
+        const scalar f = kernel.f(r);
+        if (dim_ < 2)
+        {
+            s.append(vector(r, 0, 0));
+            w.append(f*dr);
+            s.append(vector(-r, 0, 0));
+            w.append(f*dr);
+        }
+        else
+        {
+            const scalar circumference = constant::mathematical::twoPi*r;
+            const label nOn = max(label(3), label(std::round(circumference/dr)));
+            for (label j = 0; j < nOn; ++j)
+            {
+                const scalar theta = k*turn + constant::mathematical::twoPi*j/nOn;
+                s.append(vector(r*std::cos(theta), r*std::sin(theta), 0));
+                w.append(f*r*dr*constant::mathematical::twoPi/nOn);
+            }
+        }
+    }
+    scalar sum = 0;
+    forAll(w, q)
+    {
+        sum += w[q];
+    }
+    offsets_.transfer(s);
+    weights_.transfer(w);
+    forAll(weights_, q)
+    {
+        weights_[q] /= sum;
+    }
+}
+
+
+inline Foam::point Foam::bedSampling::placed(const point& y, vector& flip) const
+{
+    point p(y);
+    flip = vector::one;
+    for (direction k = 0; k < min(dim_, label(2)); ++k)
+    {
+        const scalar L = periodic_.length[k];
+        if (L > 0)
+        {
+            const scalar o = periodic_.origin[k];
+            while (p[k] < o) p[k] += L;
+            while (p[k] >= o + L) p[k] -= L;
+            continue;
+        }
+        const scalar lo = domain_.min()[k], hi = domain_.max()[k];
+        if (p[k] < lo)
+        {
+            p[k] = min(2*lo - p[k], hi);
+            flip[k] = -1;
+        }
+        else if (p[k] > hi)
+        {
+            p[k] = max(2*hi - p[k], lo);
+            flip[k] = -1;
+        }
+    }
+    return p;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::bedSampling::bedSampling
+(
+    const dictionary& bedDict,
+    const sphKernel& kern,
+    const label dim,
+    const boundBox& domain,
+    const periodicBox& periodic
+)
+:
+    type_
+    (
+        sphDict::getEnumOrDefault
+        (
+            bedDict, "sampling", samplingTypeNames, samplingType::point
+        )
+    ),
+    dim_(dim),
+    offsets_(),
+    weights_(),
+    spacing_
+    (
+        sphDict::getInRangeOrDefault
+        (
+            bedDict, "samplingSpacing", dim < 2 ? 0.25 : 0.5, 0.01, 2
+        )
+    ),
+    domain_(domain),
+    periodic_(periodic)
+{
+    if (bedDict.found("samplingSpacing") && !kernel())
+    {
+        WarningInFunction
+            << "Entry 'samplingSpacing' of " << bedDict.name()
+            << " is for sampling kernel; sampling is point, it is not used"
+            << endl;
+    }
+    if (kernel())
+    {
+        makeRule(kern);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::bedSampling::sample
+(
+    const sphBed& bed,
+    const UList<point>& x,
+    const UList<scalar>& h,
+    const label n,
+    UList<scalar>& b,
+    UList<vector>& gradB,
+    UList<scalar>& dbdh
+) const
+{
+    if (!kernel())
+    {
+        bed.values(x, n, b, gradB);
+        for (label i = 0; i < n; ++i)
+        {
+            dbdh[i] = 0;
+        }
+        return;
+    }
+
+    // In batches of particles: their samples' points, the bed there in one
+    // call (its loop threaded), then each particle's sums
+    const label nq = offsets_.size();
+    const label batch = max(label(1), label(131072/nq));
+    const label room = min(batch, n)*nq;
+    List<point> pts(room);
+    List<vector> flips(room);
+    scalarList bq(room);
+    List<vector> gq(room);
+    for (label start = 0; start < n; start += batch)
+    {
+        const label nb = min(batch, n - start);
+        #pragma omp parallel for schedule(static)
+        for (label k = 0; k < nb; ++k)
+        {
+            const label i = start + k;
+            const point& xi = x[i];
+            const scalar hi = h[i];
+            for (label q = 0; q < nq; ++q)
+            {
+                pts[k*nq + q] = placed(xi + hi*offsets_[q], flips[k*nq + q]);
+            }
+        }
+        bed.values(pts, nb*nq, bq, gq);
+        #pragma omp parallel for schedule(static)
+        for (label k = 0; k < nb; ++k)
+        {
+            scalar bs = 0, ds = 0;
+            vector gs(Zero);
+            for (label q = 0; q < nq; ++q)
+            {
+                const label p = k*nq + q;
+                const vector g(cmptMultiply(flips[p], gq[p]));
+                const scalar w = weights_[q];
+                bs += w*bq[p];
+                gs += w*g;
+                ds += w*(g & offsets_[q]);
+            }
+            const label i = start + k;
+            b[i] = bs;
+            gradB[i] = gs;
+            dbdh[i] = ds;
+        }
+    }
+}
+
+
+void Foam::bedSampling::sample
+(
+    const sphBed& bed,
+    const UList<point>& x,
+    const UList<scalar>& h,
+    const label n,
+    UList<scalar>& b
+) const
+{
+    if (!kernel())
+    {
+        bed.values(x, n, b);
+        return;
+    }
+    vectorField gradB(n);
+    scalarField dbdh(n);
+    sample(bed, x, h, n, b, gradB, dbdh);
+}
+
+
+Foam::string Foam::bedSampling::description() const
+{
+    if (!kernel())
+    {
+        return "the bed at each particle's position (sampling point)";
+    }
+    OStringStream os;
+    os  << "the bed averaged over each particle's kernel (sampling kernel): "
+        << offsets_.size() << " samples, spacing " << spacing_ << " h";
+    return os.str();
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,198 @@
+/*---------------------------------------------------------------------------*\
+  vhSPHFoam: variable-h Hamiltonian SPH for OpenFOAM
+  Copyright (C) 2026 vhSPHFoam developers
+  License: GNU General Public License v3 or later (see COPYING)
+
+Class
+    Foam::bedSampling
+
+Description
+    How a particle sees the bed: entry \c sampling of the bed sub-dictionary
+    of constant/sphProperties.
+    \verbatim
+        bed
+        {
+            type            raster;
+            file            "constant/bed.asc";
+            sampling        kernel;     // point [default] | kernel
+            samplingSpacing 0.25;       // kernel: quadrature spacing in units
+                                        // of h [1-D 0.25, 2-D 0.5]
+        }
+    \endverbatim
+      - point: b_I = b(x_I), the bed at the particle's position.
+      - kernel: the bed averaged over the particle's own kernel,
+            b_I = b~(x_I, h_I) = int b(x_I + h_I s) W^(s) ds,
+        W^(s) = sigma_d f(|s|) the kernel in units of h (int W^ = 1).
+
+    Why kernel: the SPH depth is itself a kernel average, depth_I =
+    sum_J m_J W_IJ / rho_w ~ (d * W)(x_I).  A lake at rest, d = eta0 - b,
+    then has depth_I = eta0 - (b * W)(x_I): it balances the averaged bed
+    b~, not the point bed, and over a bed step sharper than h no particle
+    arrangement makes depth_I + b(x_I) flat.  With the kernel average the
+    balance of the continuum holds at any bed and eta_I = b~_I + depth_I is
+    what is written.  (This is the consistency Vacondio, Rogers and Stansby,
+    2012, IJNMF 69, obtain with an SPH interpolation of bed particles; here
+    it is the Hamiltonian's.)
+
+    The potential Pi_bed = sum_I m_I g b~(x_I, h_I) depends on h_I = h(rho_I),
+    so the force is its exact derivative:
+        -dPi_bed/dx_J = -m_J g grad b~_J - sum_I m_I g (db~/dh)_I (dh/drho)_I
+                        d rho_I/d x_J,
+    the first outside the pair loops, the second a part of dE/drho_I, added
+    to p_I/rho_I^2 in the pair loop of the internal forces (41):
+        q_I = g (db~/dh)_I (dh/drho)_I,   Q_I = beta_I (p_I/rho_I^2 + q_I).
+    With s the sample offsets (units of h):
+        grad b~ = int grad b(x + h s) W^(s) ds,
+        db~/dh  = int grad b(x + h s).s W^(s) ds.
+
+    The integral is a product rule over the kernel's support: rings at the
+    midpoints of radial panels of width samplingSpacing (2-D: on each ring
+    points about samplingSpacing apart, each ring turned by the golden
+    angle), weights sigma_d f(r) times the panel's length or area,
+    normalised to sum to 1 (a constant bed is exact, a linear one by
+    symmetry).  Its spacing times h should resolve the bed's features (the
+    raster's cells): the spacing is h samplingSpacing.
+
+    A sample beyond the domain (the background mesh's bounds) is wrapped
+    in a periodic direction and mirrored at the domain's face otherwise, as
+    the mirror ghosts of the walls there are: the bed seen beyond a wall is
+    the bed's mirror image.
+
+    Cost: the number of samples (1-D 16, 2-D 50 at the defaults) bed
+    evaluations per particle per step, against one for point.
+
+SourceFiles
+    bedSampling.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef vhSPH_bedSampling_H
+#define vhSPH_bedSampling_H
+
+#include "sphBed.H"
+#include "sphKernel.H"
+#include "periodicBox.H"
+#include "Enum.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class bedSampling Declaration
+\*---------------------------------------------------------------------------*/
+
+class bedSampling
+{
+public:
+
+    //- How a particle sees the bed
+    enum class samplingType
+    {
+        point,
+        kernel
+    };
+
+    static const Enum<samplingType> samplingTypeNames;
+
+
+private:
+
+    // Private Data
+
+        samplingType type_;
+
+        //- Number of space dimensions
+        label dim_;
+
+        //- The sample offsets in units of h (in the plane) and weights
+        List<vector> offsets_;
+        scalarList weights_;
+
+        //- The spacing of the samples in units of h
+        scalar spacing_;
+
+        //- The domain (the background mesh's bounds) and its periodic
+        //- directions
+        boundBox domain_;
+        periodicBox periodic_;
+
+
+    // Private Member Functions
+
+        //- Build the rule for a kernel
+        void makeRule(const sphKernel& kernel);
+
+        //- The sample point x + h s put in the domain; flip[k] = -1 where
+        //- it was mirrored in direction k
+        inline point placed(const point& x, vector& flip) const;
+
+
+public:
+
+    // Constructors
+
+        //- From the bed sub-dictionary, for a kernel, in dim directions of
+        //- motion over a domain
+        bedSampling
+        (
+            const dictionary& bedDict,
+            const sphKernel& kernel,
+            const label dim,
+            const boundBox& domain,
+            const periodicBox& periodic
+        );
+
+
+    // Member Functions
+
+        //- The bed averaged over the kernel (else at the point)
+        bool kernel() const
+        {
+            return type_ == samplingType::kernel;
+        }
+
+        //- Number of bed evaluations per particle
+        label nSamples() const
+        {
+            return kernel() ? offsets_.size() : 1;
+        }
+
+        //- b~, grad b~ and db~/dh at the first n particles (positions x,
+        //- smoothing lengths h); dbdh is 0 for point sampling
+        void sample
+        (
+            const sphBed& bed,
+            const UList<point>& x,
+            const UList<scalar>& h,
+            const label n,
+            UList<scalar>& b,
+            UList<vector>& gradB,
+            UList<scalar>& dbdh
+        ) const;
+
+        //- b~ only (the writer, the set-up)
+        void sample
+        (
+            const sphBed& bed,
+            const UList<point>& x,
+            const UList<scalar>& h,
+            const label n,
+            UList<scalar>& b
+        ) const;
+
+        //- "at the point" or "averaged over the kernel, N samples ..."
+        string description() const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
