@@ -143,27 +143,17 @@ Foam::bedSampling::bedSampling
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::bedSampling::sample
+void Foam::bedSampling::average
 (
     const sphBed& bed,
     const UList<point>& x,
-    const UList<scalar>& h,
+    const UList<scalar>& len,
     const label n,
     UList<scalar>& b,
     UList<vector>& gradB,
-    UList<scalar>& dbdh
+    UList<scalar>* dbdh
 ) const
 {
-    if (!kernel())
-    {
-        bed.values(x, n, b, gradB);
-        for (label i = 0; i < n; ++i)
-        {
-            dbdh[i] = 0;
-        }
-        return;
-    }
-
     // In batches of particles: their samples' points, the bed there in one
     // call (its loop threaded), then each particle's sums
     const label nq = offsets_.size();
@@ -181,10 +171,10 @@ void Foam::bedSampling::sample
         {
             const label i = start + k;
             const point& xi = x[i];
-            const scalar hi = h[i];
+            const scalar li = len[i];
             for (label q = 0; q < nq; ++q)
             {
-                pts[k*nq + q] = placed(xi + hi*offsets_[q], flips[k*nq + q]);
+                pts[k*nq + q] = placed(xi + li*offsets_[q], flips[k*nq + q]);
             }
         }
         bed.values(pts, nb*nq, bq, gq);
@@ -205,7 +195,10 @@ void Foam::bedSampling::sample
             const label i = start + k;
             b[i] = bs;
             gradB[i] = gs;
-            dbdh[i] = ds;
+            if (dbdh)
+            {
+                (*dbdh)[i] = ds;
+            }
         }
     }
 }
@@ -216,6 +209,44 @@ void Foam::bedSampling::sample
     const sphBed& bed,
     const UList<point>& x,
     const UList<scalar>& h,
+    const UList<scalar>& ell,
+    const label n,
+    UList<scalar>& b,
+    UList<vector>& gradB,
+    UList<scalar>& dbdh
+) const
+{
+    if (!kernel())
+    {
+        bed.values(x, n, b, gradB);
+        for (label i = 0; i < n; ++i)
+        {
+            dbdh[i] = 0;
+        }
+        return;
+    }
+
+    // b_I = (b~(x_I, h_I) + b~(x_I, l_I))/2: its h-derivative is half b~'s
+    average(bed, x, h, n, b, gradB, &dbdh);
+    scalarField bl(n);
+    vectorField gl(n);
+    average(bed, x, ell, n, bl, gl, nullptr);
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        b[i] = 0.5*(b[i] + bl[i]);
+        gradB[i] = 0.5*(gradB[i] + gl[i]);
+        dbdh[i] *= 0.5;
+    }
+}
+
+
+void Foam::bedSampling::sample
+(
+    const sphBed& bed,
+    const UList<point>& x,
+    const UList<scalar>& h,
+    const UList<scalar>& ell,
     const label n,
     UList<scalar>& b
 ) const
@@ -227,7 +258,7 @@ void Foam::bedSampling::sample
     }
     vectorField gradB(n);
     scalarField dbdh(n);
-    sample(bed, x, h, n, b, gradB, dbdh);
+    sample(bed, x, h, ell, n, b, gradB, dbdh);
 }
 
 

@@ -20,30 +20,38 @@ Description
         }
     \endverbatim
       - point: b_I = b(x_I), the bed at the particle's position.
-      - kernel: the bed averaged over the particle's own kernel,
-            b_I = b~(x_I, h_I) = int b(x_I + h_I s) W^(s) ds,
-        W^(s) = sigma_d f(|s|) the kernel in units of h (int W^ = 1).
+      - kernel: the bed averaged over the particle's kernel,
+            b~(x, l) = int b(x + l s) W^(s) ds,
+        W^(s) = sigma_d f(|s|) the kernel in units of its length (int W^ =
+        1), at two lengths: the particle's h and a length l_I of its own,
+        fixed (set to h_I where the bed is first evaluated for it: the
+        cloud's field bedSamplingLength, carried, written, read back),
+            b_I = (b~(x_I, h_I) + b~(x_I, l_I))/2.
 
-    Why kernel: the SPH depth is itself a kernel average, depth_I =
+    Why: the SPH depth is itself a kernel average, depth_I =
     sum_J m_J W_IJ / rho_w ~ (d * W)(x_I).  A lake at rest, d = eta0 - b,
-    then has depth_I = eta0 - (b * W)(x_I): it balances the averaged bed
-    b~, not the point bed, and over a bed step sharper than h no particle
-    arrangement makes depth_I + b(x_I) flat.  With the kernel average the
-    balance of the continuum holds at any bed and eta_I = b~_I + depth_I is
-    what is written.  (This is the consistency Vacondio, Rogers and Stansby,
-    2012, IJNMF 69, obtain with an SPH interpolation of bed particles; here
-    it is the Hamiltonian's.)
+    has depth_I = eta0 - b~(x_I, h_I): it balances the averaged bed, not the
+    point bed, and over a bed step sharper than h no arrangement of the
+    particles makes depth_I + b(x_I) flat.  The lake at rest is where
+    dE/drho_I is uniform, and with h = h(rho) that has two parts: at fixed
+    h, g (depth_I + b_I), flat when b_I = b~(x_I, h_I); and through h,
+    g ((1/2) d depth_I/dh + db_I/dh) dh/drho, where the internal energy
+    g depth/2 brings half of d depth_I/dh = -db~/dh.  b_I above has the
+    value b~(x_I, h_I) at rest (l_I = h_I) and half its h-derivative, so
+    both parts vanish.  (The consistency Vacondio, Rogers and Stansby,
+    2012, IJNMF 69, obtain with an SPH interpolation of bed particles,
+    here in the Hamiltonian.)  eta_I = b_I + depth_I is what is written.
 
-    The potential Pi_bed = sum_I m_I g b~(x_I, h_I) depends on h_I = h(rho_I),
-    so the force is its exact derivative:
-        -dPi_bed/dx_J = -m_J g grad b~_J - sum_I m_I g (db~/dh)_I (dh/drho)_I
+    The potential Pi_bed = sum_I m_I g b_I depends on h_I = h(rho_I), so the
+    force is its exact derivative:
+        -dPi_bed/dx_J = -m_J g grad b_J - sum_I m_I g (db/dh)_I (dh/drho)_I
                         d rho_I/d x_J,
     the first outside the pair loops, the second a part of dE/drho_I, added
     to p_I/rho_I^2 in the pair loop of the internal forces (41):
-        q_I = g (db~/dh)_I (dh/drho)_I,   Q_I = beta_I (p_I/rho_I^2 + q_I).
-    With s the sample offsets (units of h):
-        grad b~ = int grad b(x + h s) W^(s) ds,
-        db~/dh  = int grad b(x + h s).s W^(s) ds.
+        q_I = g (db/dh)_I (dh/drho)_I,   Q_I = beta_I (p_I/rho_I^2 + q_I).
+    With s the sample offsets (units of the length l):
+        grad b~ = int grad b(x + l s) W^(s) ds,
+        db~/dl  = int grad b(x + l s).s W^(s) ds.
 
     The integral is a product rule over the kernel's support: rings at the
     midpoints of radial panels of width samplingSpacing (2-D: on each ring
@@ -58,7 +66,7 @@ Description
     the mirror ghosts of the walls there are: the bed seen beyond a wall is
     the bed's mirror image.
 
-    Cost: the number of samples (1-D 16, 2-D 50 at the defaults) bed
+    Cost: twice the number of samples (1-D 16, 2-D 50 at the defaults) bed
     evaluations per particle per step, against one for point.
 
 SourceFiles
@@ -128,6 +136,18 @@ private:
         //- it was mirrored in direction k
         inline point placed(const point& x, vector& flip) const;
 
+        //- b~, grad b~ (and db~/dh when given) over kernels of lengths len
+        void average
+        (
+            const sphBed& bed,
+            const UList<point>& x,
+            const UList<scalar>& len,
+            const label n,
+            UList<scalar>& b,
+            UList<vector>& gradB,
+            UList<scalar>* dbdh
+        ) const;
+
 
 public:
 
@@ -159,25 +179,29 @@ public:
             return kernel() ? offsets_.size() : 1;
         }
 
-        //- b~, grad b~ and db~/dh at the first n particles (positions x,
-        //- smoothing lengths h); dbdh is 0 for point sampling
+        //- The bed b_I, its gradient and db_I/dh_I at the first n particles
+        //- (positions x, smoothing lengths h, the particles' fixed lengths
+        //- ell): (b~(x, h) + b~(x, ell))/2 over the kernel, b(x) at the
+        //- point (dbdh 0)
         void sample
         (
             const sphBed& bed,
             const UList<point>& x,
             const UList<scalar>& h,
+            const UList<scalar>& ell,
             const label n,
             UList<scalar>& b,
             UList<vector>& gradB,
             UList<scalar>& dbdh
         ) const;
 
-        //- b~ only (the writer, the set-up)
+        //- b_I only (the writer)
         void sample
         (
             const sphBed& bed,
             const UList<point>& x,
             const UList<scalar>& h,
+            const UList<scalar>& ell,
             const label n,
             UList<scalar>& b
         ) const;

@@ -58,7 +58,8 @@ public:
         haloSearch = 64,
         haloForces = 128,
         openBoundary = 512,
-        wallParticle = 1024
+        wallParticle = 1024,
+        bedKernel = 2048
     };
 
     //- A field's name (its file) and flags, as forAllFields gives them

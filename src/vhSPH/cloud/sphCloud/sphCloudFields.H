@@ -28,6 +28,8 @@ Description
       haloForces  sent to them after it (the forces; p and c follow from rho)
       openBoundary  written only when the case has open boundaries
       wallParticle  written only when the cloud has wall particles
+      bedKernel written only when some particle has a non-zero one (the bed
+                seen through the kernel, bedSampling)
 
     Per particle I (equation numbers of the paper):
       - position x, velocity v (at the step, v^n), acceleration a^n, and
@@ -46,6 +48,9 @@ Description
         depth and velocity prescribed), -1 for the fluid (sphOpenBoundaries)
       - wallOf: the wall ('boundary particles;') whose fixed boundary
         particles hold the particle, -1 for the fluid (wallParticles)
+      - bedLength: the particle's fixed length l_I of the bed seen through
+        the kernel, b_I = (b~(x_I, h_I) + b~(x_I, l_I))/2 (bedSampling); 0
+        until the bed is first evaluated there, which sets it to h_I
 
 \*---------------------------------------------------------------------------*/
 
@@ -72,7 +77,8 @@ FIELD(label,  densityIterations, "densityIterations", written,                  
 FIELD(label,  id,                "origId",           written|initial|carried|haloSearch,    -1)    \
 FIELD(label,  origProcId,        "origProcId",       written|initial|carried,                 Zero)  \
 FIELD(label,  bufferOf,          "bufferOf",         written|initial|carried|openBoundary,  -1)    \
-FIELD(label,  wallOf,            "wallOf",           written|initial|carried|haloSearch|wallParticle, -1)
+FIELD(label,  wallOf,            "wallOf",           written|initial|carried|haloSearch|wallParticle, -1) \
+FIELD(scalar, bedLength,         "bedSamplingLength", written|initial|carried|bedKernel,   Zero)
 
 #endif
 

@@ -176,8 +176,10 @@ Foam::scalar Foam::sphInteractionsImpl<Shape>::internalForces
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        const scalar q = cloud.pressure[i]/(rho[i]*rho[i]);
-        Q[i] = cloud.beta[i]*(potential ? q + potentialQ[i] : q);
+        Q[i] =
+            potential
+          ? cloud.beta[i]*(cloud.pressure[i]/(rho[i]*rho[i]) + potentialQ[i])
+          : cloud.beta[i]*cloud.pressure[i]/(rho[i]*rho[i]);
         invH[i] = 1/h[i];
     }
 

@@ -645,6 +645,14 @@ void Foam::sphCloudIO::writeCloud
     }
     reduce(wallParticles, orOp<bool>());
 
+    // The lengths of the bed seen through the kernel only when some are set
+    bool bedLengths = false;
+    for (label i = 0; i < cloud.nLocal() && !bedLengths; ++i)
+    {
+        bedLengths = cloud.bedLength[i] > 0;
+    }
+    reduce(bedLengths, orOp<bool>());
+
     cloud.forAllFields
     (
         [&](const sphCloud::fieldInfo& info, const auto& fld)
@@ -654,6 +662,7 @@ void Foam::sphCloudIO::writeCloud
                 !info.has(which)
              || (info.has(sphCloud::openBoundary) && !openBoundaries)
              || (info.has(sphCloud::wallParticle) && !wallParticles)
+             || (info.has(sphCloud::bedKernel) && !bedLengths)
             )
             {
                 return;

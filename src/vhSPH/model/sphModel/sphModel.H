@@ -473,6 +473,11 @@ public:
             const sphBed& bed() const { return *bed_; }
             const bedSampling& bedSampler() const { return bedSampling_; }
 
+            //- Each particle's own length of the bed seen through the
+            //- kernel set again to its h at the next evaluation (the
+            //- relaxation: its rest state is where l = h, bedSampling)
+            void resetBedLengths();
+
             //- The bed as the particles of a cloud see it (at the point or
             //- over their kernels), at its first n particles
             void bedAtParticles

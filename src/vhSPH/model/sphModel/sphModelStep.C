@@ -945,13 +945,23 @@ void Foam::sphModel::evaluateBed()
             return;
         }
 
-        // Over the kernel: b~, grad b~ and db~/dh, and the bed's part of
-        // dE/drho_I per unit mass, g db~/dh dh/drho (bedSampling), with the
+        // Over the kernel: b, grad b and db/dh (bedSampling; a particle's
+        // own length l set to its h where it is 0: new, or reset), and the
+        // bed's part of dE/drho_I per unit mass, g db/dh dh/drho, with the
         // halo's from their ranks
+        scalarField& ell = cloud_.bedLength;
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
+        {
+            if (!(ell[i] > 0))
+            {
+                ell[i] = cloud_.smoothingLength[i];
+            }
+        }
         bedDbdh_.setSize(n);
         bedSampling_.sample
         (
-            *bed_, cloud_.position, cloud_.smoothingLength, n,
+            *bed_, cloud_.position, cloud_.smoothingLength, ell, n,
             bedElevation_, bedGradient_, bedDbdh_
         );
         if (!densityControls_.variableH)
@@ -980,7 +990,23 @@ void Foam::sphModel::bedAtParticles
     UList<scalar>& b
 ) const
 {
-    bedSampling_.sample(*bed_, cloud.position, cloud.smoothingLength, n, b);
+    // a particle whose length is not set yet sees the bed at its h
+    scalarField ell(n);
+    for (label i = 0; i < n; ++i)
+    {
+        ell[i] =
+            cloud.bedLength[i] > 0 ? cloud.bedLength[i] : cloud.smoothingLength[i];
+    }
+    bedSampling_.sample(*bed_, cloud.position, cloud.smoothingLength, ell, n, b);
+}
+
+
+void Foam::sphModel::resetBedLengths()
+{
+    for (label i = 0; i < cloud_.nLocal(); ++i)
+    {
+        cloud_.bedLength[i] = 0;
+    }
 }
 
 

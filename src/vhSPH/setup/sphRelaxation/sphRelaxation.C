@@ -176,6 +176,9 @@ Foam::sphRelaxation::result Foam::sphRelaxation::relax(sphModel& model) const
         const scalar dt =
             min(dtScale*model.stableDeltaT(maxCo_), time_ - r.time);
         model.distribute(false);
+        // the bed seen through the kernel at each particle's current h
+        // (bedSampling): the rest found is the one where l = h
+        model.resetBedLengths();
         if (!model.step(dt))
         {
             FatalErrorInFunction
@@ -296,8 +299,10 @@ Foam::sphRelaxation::result Foam::sphRelaxation::relax(sphModel& model) const
     // last step may end a hair from it) moved out to the set-up's clearance
     r.nMoved = keepClear(model);
 
-    // At rest: the density and forces of the relaxed positions
+    // At rest: the density and forces of the relaxed positions (the bed's
+    // lengths their h)
     cloud.velocity = Zero;
+    model.resetBedLengths();
     model.initialise();
     speeds(vMax, cMax, kinetic);
     r.maxSpeed = residualSpeed(cloud);
