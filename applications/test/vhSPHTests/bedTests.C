@@ -21,6 +21,10 @@ Description
 #include "modelHelpers.H"
 #include "bedGrid.H"
 #include "sphBed.H"
+#include "bedSampling.H"
+#include "sphKernel.H"
+#include "gaussLegendre.H"
+#include "Random.H"
 #include "OFstream.H"
 #include "OSspecific.H"
 #include <functional>
@@ -503,6 +507,128 @@ TEST_CASE("a smoothed bed: the Gaussian filter keeps planes, turns a step into t
             makeDict("bed { type plane; gradient (0.1 0 0); smoothing 0.1; }"), 2, domain
         )
     );
+    rmDir(dir);
+}
+
+
+TEST_CASE("a bed seen through the kernel: exact for quadratics, its tables the rule's average, its lengths' derivative exact", "[bed][sampling]")
+{
+    const fileName dir(testDir());
+    const label dim = 2;
+    autoPtr<sphKernel> kernel(sphKernel::New(word("cubicSpline"), dim));
+    const boundBox domain(point(-1, -1, -1), point(2, 2, 1));
+    const periodicBox noPeriodic;
+
+    // A quadratic: the bicubic interpolant holds it, and its average over
+    // a symmetric rule is b + l^2 (b_xx + b_yy) M2/4, M2 = sum_q w_q |s_q|^2
+    const bedFunction quad = [](scalar x, scalar y)
+    {
+        return 0.1 + 0.05*x + 0.02*y + 0.3*x*x + 0.1*y*y;
+    };
+    writeEsri(dir/"quad.asc", quad, 61, 61, -1, -1, 0.05, false);
+    const bedFunction bump = [](scalar x, scalar y)
+    {
+        return 0.3*std::exp(-20*(sqr(x - 0.5) + sqr(y - 0.5)));
+    };
+    writeEsri(dir/"bump.asc", bump, 61, 61, -1, -1, 0.05, false);
+
+    // The kernel's own second moment, int |s|^2 W^(s) ds (2-D)
+    const gaussLegendre gl(8);
+    const scalar twoPi = constant::mathematical::twoPi;
+    const scalar norm = gl.integrate([&](scalar r) { return twoPi*r*kernel->f(r); }, 0, 2, 2);
+    const scalar M2kernel =
+        gl.integrate([&](scalar r) { return twoPi*r*r*r*kernel->f(r); }, 0, 2, 2)/norm;
+
+    Random rnd(5);
+    const label n = 200;
+    List<point> x(n);
+    scalarList h(n), ell(n);
+    forAll(x, i)
+    {
+        x[i] = point(-0.4 + 1.8*rnd.sample01<scalar>(), -0.4 + 1.8*rnd.sample01<scalar>(), 0);
+        h[i] = 0.04 + 0.1*rnd.sample01<scalar>();
+        ell[i] = 0.04 + 0.1*rnd.sample01<scalar>();
+    }
+
+    for (const word& tables : {word("no"), word("yes")})
+    {
+        const std::string text
+        (
+            "type raster; file \"" + dir + "/quad.asc\"; sampling kernel; samplingTables " + tables + ";"
+        );
+        const dictionary bedDict(makeDict(text));
+        autoPtr<sphBed> bed(sphBed::New(makeDict("bed {" + text + "}"), dim, domain));
+        const bedSampling s(bedDict, *kernel, dim, domain, noPeriodic);
+        scalarList b(n), dbdh(n);
+        List<vector> g(n);
+        s.sample(*bed, x, h, ell, n, b, g, dbdh);
+
+        // M2 of the rule from one point, the same at every point and length
+        // (b = ((b~(h) + b~(l))/2: l^2 -> (h^2 + l^2)/2)
+        const scalar c = 0.25*(0.6 + 0.2);
+        const scalar M2 = (b[0] - quad(x[0].x(), x[0].y()))/(c*0.5*(sqr(h[0]) + sqr(ell[0])));
+        scalar valueErr = 0, gradErr = 0, dbdhErr = 0;
+        forAll(x, i)
+        {
+            const scalar exact = quad(x[i].x(), x[i].y()) + c*M2*0.5*(sqr(h[i]) + sqr(ell[i]));
+            valueErr = max(valueErr, mag(b[i] - exact));
+            const vector grad(0.05 + 0.6*x[i].x(), 0.02 + 0.2*x[i].y(), 0);
+            gradErr = max(gradErr, mag(g[i] - grad));
+            dbdhErr = max(dbdhErr, mag(dbdh[i] - 0.5*2*c*M2*h[i]));
+        }
+        WARN("quadratic bed, samplingTables " << tables << ": the rule's M2 "
+            << M2 << " (the kernel's " << M2kernel << "); max |b - exact| "
+            << valueErr << ", |grad b - exact| " << gradErr
+            << ", |db/dh - exact| " << dbdhErr);
+        // the midpoint rule over 4 rings: M2 3.6% low; the tables' l^2 by
+        // the cubic in log l (1.8e-7, and 6.9e-5 of db/dh ~ 1e-2)
+        CHECK(mag(M2/M2kernel - 1) < 0.05);
+        CHECK(valueErr < (tables == "no" ? 1e-13 : 5e-7));
+        CHECK(gradErr < 1e-12);
+        CHECK(dbdhErr < (tables == "no" ? 1e-12 : 2e-4));
+    }
+
+    // The tables against the rule over a bump: values and derivatives
+    {
+        const std::string base("type raster; file \"" + dir + "/bump.asc\"; sampling kernel;");
+        autoPtr<sphBed> bed(sphBed::New(makeDict("bed {" + base + "}"), dim, domain));
+        const bedSampling rule(makeDict(base + " samplingTables no;"), *kernel, dim, domain, noPeriodic);
+        const bedSampling tab(makeDict(base), *kernel, dim, domain, noPeriodic);
+        scalarList bR(n), dR(n), bT(n), dT(n);
+        List<vector> gR(n), gT(n);
+        rule.sample(*bed, x, h, ell, n, bR, gR, dR);
+        tab.sample(*bed, x, h, ell, n, bT, gT, dT);
+        scalar bErr = 0, gErr = 0, dErr = 0, gMax = 0;
+        forAll(x, i)
+        {
+            bErr = max(bErr, mag(bT[i] - bR[i]));
+            gErr = max(gErr, mag(gT[i] - gR[i]));
+            dErr = max(dErr, mag(dT[i] - dR[i]));
+            gMax = max(gMax, mag(gR[i]));
+        }
+        // the raster's own resolution (spacing 0.05 m, the bump's sigma
+        // 0.16 m): its bicubic against the bump
+        scalarList bBed(n);
+        List<vector> gBed(n);
+        bed->values(x, n, bBed, gBed);
+        scalar bOwn = 0, gOwn = 0;
+        forAll(x, i)
+        {
+            const scalar e = bump(x[i].x(), x[i].y());
+            const vector ge
+            (
+                -40*(x[i].x() - 0.5)*e, -40*(x[i].y() - 0.5)*e, 0
+            );
+            bOwn = max(bOwn, mag(bBed[i] - e));
+            gOwn = max(gOwn, mag(gBed[i] - ge));
+        }
+        WARN("bump 0.3 m high: tables against the rule, max |b| " << bErr
+            << " m, |grad b| " << gErr << " (largest " << gMax << "), |db/dh| "
+            << dErr << "; the raster's bicubic against the bump: " << bOwn
+            << " m, " << gOwn);
+        CHECK(bErr < 1e-3*0.3);
+        CHECK(gErr < 0.03*gMax);
+    }
     rmDir(dir);
 }
 

@@ -100,7 +100,36 @@ Foam::bedGrid::bedGrid
 }
 
 
+Foam::bedGrid::bedGrid(const bedGrid& layout, const scalarField& values)
+:
+    bedGrid
+    (
+        layout.x0_, layout.y0_, layout.dx_, layout.dy_, layout.nx_, layout.ny_,
+        values, layout.coverage_
+    )
+{}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::pointField Foam::bedGrid::nodes() const
+{
+    pointField p(nx_*ny_);
+    for (label j = 0; j < ny_; ++j)
+    {
+        for (label i = 0; i < nx_; ++i)
+        {
+            p[i + j*nx_] = point
+            (
+                dx_ < VGREAT ? x0_ + i*dx_ : x0_,
+                dy_ < VGREAT ? y0_ + j*dy_ : y0_,
+                0
+            );
+        }
+    }
+    return p;
+}
+
 
 Foam::bedGrid Foam::bedGrid::smoothed(const scalar sigma) const
 {

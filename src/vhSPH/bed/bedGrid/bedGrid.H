@@ -86,11 +86,15 @@ class bedGrid
             scalar& t
         );
 
-        //- Catmull-Rom weights at t and their derivatives in t
-        inline static void weights(const scalar t, scalar w[4], scalar dw[4]);
 
 
 public:
+
+    // Static Member Functions
+
+        //- Catmull-Rom weights at t and their derivatives in t
+        inline static void weights(const scalar t, scalar w[4], scalar dw[4]);
+
 
     // Constructors
 
@@ -112,7 +116,17 @@ public:
         );
 
 
+        //- The layout of another grid (its nodes, spacings, coverage)
+        //- with other node values, nx() ny() of them, node (i, j) at
+        //- i + j nx()
+        bedGrid(const bedGrid& layout, const scalarField& values);
+
+
     // Member Functions
+
+        //- The nodes' positions, node (i, j) at i + j nx(), z = 0 (a
+        //- doubled row or column at its one position)
+        pointField nodes() const;
 
         //- b at p (its x and y)
         inline scalar value(const point& p) const;

@@ -125,14 +125,19 @@ Foam::bedSampling::bedSampling
         )
     ),
     domain_(domain),
-    periodic_(periodic)
+    periodic_(periodic),
+    tables_(bedDict.getOrDefault<bool>("samplingTables", true)),
+    levels_()
 {
-    if (bedDict.found("samplingSpacing") && !kernel())
+    for (const word key : {"samplingSpacing", "samplingTables"})
     {
-        WarningInFunction
-            << "Entry 'samplingSpacing' of " << bedDict.name()
-            << " is for sampling kernel; sampling is point, it is not used"
-            << endl;
+        if (bedDict.found(key) && !kernel())
+        {
+            WarningInFunction
+                << "Entry '" << key << "' of " << bedDict.name()
+                << " is for sampling kernel; sampling is point, it is not"
+                << " used" << endl;
+        }
     }
     if (kernel())
     {
@@ -144,6 +149,123 @@ Foam::bedSampling::bedSampling
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::bedSampling::average
+(
+    const sphBed& bed,
+    const UList<point>& x,
+    const UList<scalar>& len,
+    const label n,
+    UList<scalar>& b,
+    UList<vector>& gradB,
+    UList<scalar>* dbdh
+) const
+{
+    const bedGrid* grid = tables_ ? bed.nodeGrid() : nullptr;
+    if (grid)
+    {
+        averageTabulated(bed, *grid, x, len, n, b, gradB, dbdh);
+    }
+    else
+    {
+        averageByRule(bed, x, len, n, b, gradB, dbdh);
+    }
+}
+
+
+void Foam::bedSampling::makeLevels
+(
+    const sphBed& bed,
+    const bedGrid& grid,
+    const label kLo,
+    const label kHi
+) const
+{
+    pointField nodes;
+    for (label k = kLo; k <= kHi; ++k)
+    {
+        if (levels_.count(k))
+        {
+            continue;
+        }
+        if (nodes.empty())
+        {
+            nodes = grid.nodes();
+        }
+        const label nn = nodes.size();
+        const scalarField len(nn, std::pow(levelRatio, scalar(k)));
+        scalarField values(nn);
+        vectorField unused(nn);
+        averageByRule(bed, nodes, len, nn, values, unused, nullptr);
+        levels_.emplace(k, bedGrid(grid, values));
+    }
+}
+
+
+void Foam::bedSampling::averageTabulated
+(
+    const sphBed& bed,
+    const bedGrid& grid,
+    const UList<point>& x,
+    const UList<scalar>& len,
+    const label n,
+    UList<scalar>& b,
+    UList<vector>& gradB,
+    UList<scalar>* dbdh
+) const
+{
+    if (n == 0)
+    {
+        return;
+    }
+    // The levels the lengths need: k - 1 to k + 2 around each
+    const scalar lnR = std::log(levelRatio);
+    scalar lo = GREAT, hi = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        lo = min(lo, len[i]);
+        hi = max(hi, len[i]);
+    }
+    const label kLo = label(std::floor(std::log(lo)/lnR)) - 1;
+    const label kHi = label(std::floor(std::log(hi)/lnR)) + 2;
+    makeLevels(bed, grid, kLo, kHi);
+    List<const bedGrid*> level(kHi - kLo + 1);
+    forAll(level, a)
+    {
+        level[a] = &levels_.at(kLo + a);
+    }
+
+    const scalar yLo = grid.coverage().min().y();
+    const scalar yHi = grid.coverage().max().y();
+    const bool line = dim_ < 2;
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        point p(x[i]);
+        if (line) p.y() = min(max(p.y(), yLo), yHi);
+        const scalar u = std::log(len[i])/lnR;
+        const label k = label(std::floor(u));
+        scalar c[4], dc[4];
+        bedGrid::weights(u - k, c, dc);
+        scalar bs = 0, ds = 0;
+        vector gs(Zero);
+        for (label a = 0; a < 4; ++a)
+        {
+            vector ga;
+            const scalar ba = level[k - 1 + a - kLo]->value(p, ga);
+            bs += c[a]*ba;
+            gs += c[a]*ga;
+            ds += dc[a]*ba;
+        }
+        b[i] = bs;
+        gradB[i] = gs;
+        if (dbdh)
+        {
+            (*dbdh)[i] = ds/(len[i]*lnR);
+        }
+    }
+}
+
+
+void Foam::bedSampling::averageByRule
 (
     const sphBed& bed,
     const UList<point>& x,
@@ -270,7 +392,8 @@ Foam::string Foam::bedSampling::description() const
     }
     OStringStream os;
     os  << "the bed averaged over each particle's kernel (sampling kernel): "
-        << offsets_.size() << " samples, spacing " << spacing_ << " h";
+        << offsets_.size() << " samples, spacing " << spacing_ << " h"
+        << (tables_ ? ", tabulated over lengths for a bed on a grid" : "");
     return os.str();
 }
 

@@ -17,6 +17,8 @@ Description
             sampling        kernel;     // point [default] | kernel
             samplingSpacing 0.25;       // kernel: quadrature spacing in units
                                         // of h [1-D 0.25, 2-D 0.5]
+            samplingTables  yes;        // kernel, a bed on a grid: tabulated
+                                        // over lengths [yes]
         }
     \endverbatim
       - point: b_I = b(x_I), the bed at the particle's position.
@@ -61,13 +63,26 @@ Description
     symmetry).  Its spacing times h should resolve the bed's features (the
     raster's cells): the spacing is h samplingSpacing.
 
+    A bed on a grid of nodes (raster, triSurface) is tabulated: b~ at the
+    grid's nodes for the lengths l_k = r^k (r = 2^(1/8), every k a
+    particle's h or l needs, made when first needed, by the rule above),
+    each interpolated as the bed is (bicubic Catmull-Rom), and between the
+    four lengths around l by the Catmull-Rom cubic in log l:
+        b~(x, l) = sum_a c_a(u) b~_(k+a)(x),  u = log(l)/log(r), k = floor(u),
+    C1 in x and l, its derivatives the exact ones of this interpolant (so
+    the forces stay the derivative of the energy): 8 bicubic evaluations a
+    particle a step for its two lengths.  The others (plane, flat) use the
+    rule at every step, and so does a grid with samplingTables no.
+
     A sample beyond the domain (the background mesh's bounds) is wrapped
     in a periodic direction and mirrored at the domain's face otherwise, as
     the mirror ghosts of the walls there are: the bed seen beyond a wall is
     the bed's mirror image.
 
-    Cost: twice the number of samples (1-D 16, 2-D 50 at the defaults) bed
-    evaluations per particle per step, against one for point.
+    Cost: 8 bicubic evaluations a particle a step for a bed on a grid (and
+    once each table, its nodes times the samples), against one for point;
+    by the rule twice the number of samples (1-D 16, 2-D 50 at the
+    defaults).
 
 SourceFiles
     bedSampling.C
@@ -81,6 +96,8 @@ SourceFiles
 #include "sphKernel.H"
 #include "periodicBox.H"
 #include "Enum.H"
+#include "bedGrid.H"
+#include <map>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -94,6 +111,9 @@ namespace Foam
 class bedSampling
 {
 public:
+
+    //- The ratio of the tables' successive lengths, 2^(1/8)
+    static constexpr scalar levelRatio = 1.090507732665258;
 
     //- How a particle sees the bed
     enum class samplingType
@@ -126,6 +146,13 @@ private:
         boundBox domain_;
         periodicBox periodic_;
 
+        //- Tabulate a bed on a grid (samplingTables, default yes)
+        bool tables_;
+
+        //- A bed on a grid (raster, triSurface): b~ at its nodes for the
+        //- lengths levelRatio^k, made when a particle first needs them
+        mutable std::map<label, bedGrid> levels_;
+
 
     // Private Member Functions
 
@@ -136,7 +163,8 @@ private:
         //- it was mirrored in direction k
         inline point placed(const point& x, vector& flip) const;
 
-        //- b~, grad b~ (and db~/dh when given) over kernels of lengths len
+        //- b~, grad b~ (and db~/dl when given) over kernels of lengths len:
+        //- tabulated for a bed on a grid, else by the rule
         void average
         (
             const sphBed& bed,
@@ -146,6 +174,40 @@ private:
             UList<scalar>& b,
             UList<vector>& gradB,
             UList<scalar>* dbdh
+        ) const;
+
+        //- The same by the rule
+        void averageByRule
+        (
+            const sphBed& bed,
+            const UList<point>& x,
+            const UList<scalar>& len,
+            const label n,
+            UList<scalar>& b,
+            UList<vector>& gradB,
+            UList<scalar>* dbdh
+        ) const;
+
+        //- The same from the tables of a bed on a grid
+        void averageTabulated
+        (
+            const sphBed& bed,
+            const bedGrid& grid,
+            const UList<point>& x,
+            const UList<scalar>& len,
+            const label n,
+            UList<scalar>& b,
+            UList<vector>& gradB,
+            UList<scalar>* dbdh
+        ) const;
+
+        //- The tables of levels kLo to kHi, those missing made
+        void makeLevels
+        (
+            const sphBed& bed,
+            const bedGrid& grid,
+            const label kLo,
+            const label kHi
         ) const;
 
 

@@ -28,7 +28,8 @@ Foam::flatBed::flatBed
 :
     sphBed(dict, dim)
 {
-    sphDict::checkKeywords(dict, {"type", "sampling", "samplingSpacing"});
+    sphDict::checkKeywords(dict, {"type", "sampling", "samplingSpacing",
+            "samplingTables"});
 }
 
 

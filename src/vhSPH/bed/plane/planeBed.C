@@ -34,7 +34,8 @@ Foam::planeBed::planeBed
     sphDict::checkKeywords
     (
         dict,
-        {"type", "gradient", "elevation", "origin", "sampling", "samplingSpacing"}
+        {"type", "gradient", "elevation", "origin", "sampling", "samplingSpacing",
+            "samplingTables"}
     );
     if (mag(gradient_.z()) > 0 || (dim < 2 && mag(gradient_.y()) > 0))
     {

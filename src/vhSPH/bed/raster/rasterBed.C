@@ -54,7 +54,8 @@ Foam::rasterBed::rasterBed
     sphDict::checkKeywords
     (
         dict, {"type", "file", "format", "scale", "offset", "smoothing",
-            "sampling", "samplingSpacing"}
+            "sampling", "samplingSpacing",
+            "samplingTables"}
     );
     file_ = caseFile("file");
     const word guess(formatOf(file_));

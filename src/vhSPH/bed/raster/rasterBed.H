@@ -148,6 +148,11 @@ public:
             return grid_;
         }
 
+        virtual const bedGrid* nodeGrid() const
+        {
+            return &grid_;
+        }
+
         virtual string description() const;
 
         //- The same with the values named valueName (a friction raster)

@@ -59,6 +59,8 @@ SourceFiles
 namespace Foam
 {
 
+class bedGrid;
+
 /*---------------------------------------------------------------------------*\
                            Class sphBed Declaration
 \*---------------------------------------------------------------------------*/
@@ -163,6 +165,13 @@ public:
         //- FatalIOError unless the bed covers the domain in the directions
         //- of motion, naming the file and entry
         void checkCovers(const boundBox& domain) const;
+
+        //- The grid of nodes the bed is interpolated from, if it is one
+        //- (raster, triSurface), else nullptr
+        virtual const bedGrid* nodeGrid() const
+        {
+            return nullptr;
+        }
 
         //- The file the bed comes from (empty for an analytical bed)
         virtual fileName file() const

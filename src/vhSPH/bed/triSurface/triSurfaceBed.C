@@ -35,7 +35,8 @@ Foam::triSurfaceBed::triSurfaceBed
     sphDict::checkKeywords
     (
         dict,
-        {"type", "file", "cellSize", "smoothing", "sampling", "samplingSpacing"}
+        {"type", "file", "cellSize", "smoothing", "sampling", "samplingSpacing",
+            "samplingTables"}
     );
     grid_ = sample(domain, sphDict::getPositive(dict, "cellSize"));
     const scalar sigma = sphDict::getNonNegativeOrDefault(dict, "smoothing", 0);

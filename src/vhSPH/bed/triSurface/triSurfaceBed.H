@@ -116,6 +116,11 @@ public:
             return file_;
         }
 
+        virtual const bedGrid* nodeGrid() const
+        {
+            return &grid_;
+        }
+
         virtual string description() const;
 };
 
