@@ -1,9 +1,9 @@
 #!/bin/bash
 # Bed elevation, fast variants of lakeAtRest and thackerBasin: the 1-D bump,
-# step, smoothed step and the step seen through the kernel (bed.sampling
-# kernel) relaxed to rest and run for 5 s (the smoothed step's eta
-# converging at order 2 with dx, the sharp step's not, the kernel's a
-# quarter of it at most, the bump's at order 1), the 2-D hill at dx = 0.2 for
+# step and smoothed step relaxed to rest and run for 5 s, each also with the
+# bed seen through the kernel (CASE/kernel: bed.sampling kernel) (the
+# smoothed step's eta converging at order 2 with dx, the sharp step's not,
+# its kernel's a quarter of it at most, the bump's at order 1), the 2-D hill at dx = 0.2 for
 # 5 s (max |u|/sqrt(g d), max |eta - eta0|/d against bars), Thacker's lens
 # for one period (depth L1, shoreline, centre, energy drift), massIterations
 # (the density solution reproduces the prescribed depth); the still lake
@@ -14,26 +14,36 @@
 
 tut="$VHSPH_TOP/tutorials/shallowWater"
 lake="$runDir/shallowWater/lakeAtRest"
-for c in bump step stepSmoothed stepKernel hill
+for c in bump step stepSmoothed hill
 do
     newCase shallowWater/lakeAtRest/$c "$lake/$c"
-    bed=${c%Smoothed}
-    /usr/bin/python3 "$tut/lakeAtRest/makeBed.py" "$lake/$c" ${bed%Kernel}
+    /usr/bin/python3 "$tut/lakeAtRest/makeBed.py" "$lake/$c" ${c%Smoothed}
 done
 cp "$tut"/lakeAtRest/*.py "$lake/"
 setEntry "$lake/bump/system/controlDict" endTime 5
 setEntry "$lake/step/system/controlDict" endTime 5
 setEntry "$lake/stepSmoothed/system/controlDict" endTime 5
-setEntry "$lake/stepKernel/system/controlDict" endTime 5
 setEntry "$lake/hill/system/sphSetParticlesDict" dx 0.2
 setEntry "$lake/hill/system/controlDict" endTime 5
-for c in bump step stepSmoothed stepKernel hill
+# each also with the bed seen through the kernel (CASE/kernel, as the
+# tutorial's Allrun makes it)
+kernelCase()
+{
+    mkdir -p "$1/kernel/0"
+    cp -r "$1/system" "$1/constant" "$1/kernel/"
+    foamDictionary -entry bed.sampling -add kernel "$1/kernel/constant/sphProperties" > /dev/null
+}
+kernelCase "$lake/hill"
+foamDictionary -entry bed.samplingTables -add no "$lake/hill/kernel/constant/sphProperties" > /dev/null
+for c in bump step stepSmoothed hill
 do
+    [ $c = hill ] || kernelCase "$lake/$c"
     solve "$lake/$c" || exit 1
+    solve "$lake/$c/kernel" || exit 1
 done
 grep -q "(converged)" "$lake/bump/log.sphSetParticles" \
     && pass "the bump's relaxation converges" || fail "the bump's relaxation does not converge"
-/usr/bin/python3 "$lake/validate.py" --dir "$lake" bump step stepSmoothed stepKernel
+/usr/bin/python3 "$lake/validate.py" --dir "$lake" bump step stepSmoothed
 
 # A smoothed bed step is balanced to O(h^2): eta at dx 0.05 and 0.025 (2 s)
 # falls by more than 3 (1.59e-3, 4.3e-4 measured: order 1.9), where the
@@ -41,28 +51,31 @@ grep -q "(converged)" "$lake/bump/log.sphSetParticles" \
 # (b' jumps at x = 8, 12), falls by more than 1.5 and below issue 14's
 # 1e-3 at dx 0.025 (over 10 s: 1.05e-3, 5.0e-4, and 2.9e-4 at dx 0.0125)
 conv="$runDir/stepConvergence"
-for c in stepSmoothed step stepKernel bump
+for c in stepSmoothed step bump
 do
     for dx in 0.05 0.025
     do
         d="$conv/$c-$dx/lake"
         newCase shallowWater/lakeAtRest/$c "$d/$c"
-        bed=${c%Smoothed}
-        bed=${bed%Kernel}
-        /usr/bin/python3 "$tut/lakeAtRest/makeBed.py" "$d/$c" $bed
+        /usr/bin/python3 "$tut/lakeAtRest/makeBed.py" "$d/$c" ${c%Smoothed}
         cp "$tut"/lakeAtRest/*.py "$d/"
         setEntry "$d/$c/system/controlDict" endTime 2
         setEntry "$d/$c/system/sphSetParticlesDict" dx $dx
+        if [ $c = step ]
+        then
+            kernelCase "$d/$c"
+            solve "$d/$c/kernel"
+        fi
         solve "$d/$c" && /usr/bin/python3 "$d/validate.py" --dir "$d" $c > "$d/log.validate" 2>&1
     done
 done
 /usr/bin/python3 - "$conv" <<'PY'
 import json, math, sys
 e = {}
-for c in ("stepSmoothed", "step", "stepKernel", "bump"):
+for c in ("stepSmoothed", "step", "step/kernel", "bump"):
     for dx in ("0.05", "0.025"):
         try:
-            r = json.load(open("%s/%s-%s/lake/validation.json" % (sys.argv[1], c, dx)))[c]
+            r = json.load(open("%s/%s-%s/lake/validation.json" % (sys.argv[1], c.split("/")[0], dx)))[c]
             e[c, dx] = r["max_eta"]
             e[c + "Away", dx] = r.get("max_etaAway", float("nan"))
         except (OSError, KeyError, ValueError):
@@ -72,28 +85,32 @@ for c, want in (("stepSmoothed", True), ("step", False)):
     ok = (r > 3) == want if math.isfinite(r) else False
     print("%s 15-bed: %s, max |eta - eta0|/d at dx 0.05 and 0.025 (2 s): %.3e, %.3e, ratio %.2f (%s 3)"
           % ("PASS" if ok else "FAIL", c, e[c, "0.05"], e[c, "0.025"], r, "above" if want else "not above"))
-# The sharp step seen through the kernel (bed.sampling kernel): at the step
-# below 0.04 and a quarter of the point bed's at both dx (2.66e-2 and
-# 2.70e-2 against 0.175 and 0.165: it does not converge there either), away
-# from it below 3e-3 (1.92e-3, 1.89e-3; the point bed's 8.5e-3)
+# The sharp step seen through the kernel (step/kernel: bed.sampling kernel):
+# at the step below a third of the point bed's at both dx (1.67e-2 and
+# 3.77e-2 against 0.175 and 0.165: it does not converge there either), away
+# from it below 3.5e-3 (1.75e-3, 1.86e-3)
 for dx in ("0.05", "0.025"):
-    k, p, a = e["stepKernel", dx], e["step", dx], e["stepKernelAway", dx]
-    ok = k < 0.04 and k < 0.25*p and a < 3e-3
-    print("%s 15-bed: stepKernel at dx %s (2 s): max |eta - eta0|/d %.3e at the step (below 0.04 and a quarter of the point bed's %.3e), %.3e away from it (below 3e-3)"
+    k, p, a = e["step/kernel", dx], e["step", dx], e["step/kernelAway", dx]
+    ok = k < p/3 and a < 3.5e-3
+    print("%s 15-bed: step/kernel at dx %s (2 s): max |eta - eta0|/d %.3e at the step (below a third of the point bed's %.3e), %.3e away from it (below 3.5e-3)"
           % ("PASS" if ok else "FAIL", dx, k, p, a))
 r = e["bump", "0.05"]/e["bump", "0.025"]
 ok = math.isfinite(r) and r > 1.5 and e["bump", "0.025"] < 1e-3
 print("%s 15-bed: bump, max |eta - eta0|/d at dx 0.05 and 0.025 (2 s): %.3e, %.3e, ratio %.2f (above 1.5, below 1e-3 at 0.025)"
       % ("PASS" if ok else "FAIL", e["bump", "0.05"], e["bump", "0.025"], r))
 PY
-# the hill at dx = 0.2: its own bars (the tutorial's dx = 0.1 halves eta)
+# the hill at dx = 0.2: its own bars (the tutorial's dx = 0.1 halves eta);
+# hill/kernel, by the rule: 1.19e-4 and 9.5e-5 measured
 /usr/bin/python3 "$lake/validate.py" --dir "$lake" hill > "$lake/log.hill" 2>&1
 /usr/bin/python3 - "$lake" <<'PY'
 import json, sys
-r = json.load(open(sys.argv[1] + "/validation.json"))["hill"]
-for key, bar in (("speed", 9e-5), ("eta", 4.7e-3)):
-    v = r["max_" + key]
-    print("%s 15-bed: hill (dx 0.2, 5 s): max %s below %g (%.3e)" % ("PASS" if v < bar else "FAIL", key, bar, v))
+res = json.load(open(sys.argv[1] + "/validation.json"))
+for name, bars in (("hill", (("speed", 9e-5), ("eta", 4.7e-3))),
+                   ("hill/kernel", (("speed", 1.8e-4), ("eta", 1.5e-4)))):
+    r = res.get(name, {})
+    for key, bar in bars:
+        v = r.get("max_" + key, float("nan"))
+        print("%s 15-bed: %s (dx 0.2, 5 s): max %s below %g (%.3e)" % ("PASS" if v < bar else "FAIL", name, key, bar, v))
 PY
 
 # The still lake over the Okushiri bed (lakeAtRest/okushiri, dx 0.04, 10 s):

@@ -581,11 +581,44 @@ TEST_CASE("a bed seen through the kernel: exact for quadratics, its tables the r
             << valueErr << ", |grad b - exact| " << gradErr
             << ", |db/dh - exact| " << dbdhErr);
         // the midpoint rule over 4 rings: M2 3.6% low; the tables' l^2 by
-        // the cubic in log l (1.8e-7, and 6.9e-5 of db/dh ~ 1e-2)
+        // the cubic Hermite in log l (6.8e-8, and 5.7e-6 of db/dh ~ 1e-2)
         CHECK(mag(M2/M2kernel - 1) < 0.05);
-        CHECK(valueErr < (tables == "no" ? 1e-13 : 5e-7));
+        CHECK(valueErr < (tables == "no" ? 1e-13 : 2e-7));
         CHECK(gradErr < 1e-12);
-        CHECK(dbdhErr < (tables == "no" ? 1e-12 : 2e-4));
+        CHECK(dbdhErr < (tables == "no" ? 1e-12 : 2e-5));
+    }
+
+    // The tables against the rule over a wide hill (lakeAtRest's), periodic
+    {
+        const bedFunction hill = [](scalar x, scalar y)
+        {
+            return 0.2*std::exp(-(sqr(x - 5) + sqr(y - 5))/2);
+        };
+        writeEsri(dir/"hill.asc", hill, 205, 205, -0.1, -0.1, 0.05, false);
+        const boundBox box(point(0, 0, -1), point(10, 10, 1));
+        periodicBox per;
+        per.length = vector(10, 10, 0);
+        const std::string base("type raster; file \"" + dir + "/hill.asc\"; sampling kernel;");
+        autoPtr<sphBed> bed(sphBed::New(makeDict("bed {" + base + "}"), dim, box));
+        const bedSampling rule(makeDict(base + " samplingTables no;"), *kernel, dim, box, per);
+        const bedSampling tab(makeDict(base), *kernel, dim, box, per);
+        List<point> y(n);
+        scalarList hh(n, 0.12);
+        forAll(y, i) y[i] = point(4.5 + rnd.sample01<scalar>(), 4.5 + rnd.sample01<scalar>(), 0);
+        scalarList bR(n), dR(n), bT(n), dT(n);
+        List<vector> gR(n), gT(n);
+        rule.sample(*bed, y, hh, hh, n, bR, gR, dR);
+        tab.sample(*bed, y, hh, hh, n, bT, gT, dT);
+        scalar bErr = 0, dErr = 0, gErr = 0, gMax = 0;
+        forAll(y, i)
+        {
+            bErr = max(bErr, mag(bT[i] - bR[i]));
+            dErr = max(dErr, mag(dT[i] - dR[i]));
+            gErr = max(gErr, mag(gT[i] - gR[i]));
+            gMax = max(gMax, mag(gR[i]));
+        }
+        WARN("hill: tables against the rule " << bErr << " m, db/dh " << dErr << ", grad " << gErr << " of " << gMax);
+        CHECK(bErr < 1e-5);
     }
 
     // The tables against the rule over a bump: values and derivatives

@@ -6,16 +6,17 @@
 The cases (sub-folders of DIR, default this one; those present are
 measured): bump (1-D, b = max(0, 0.2 - 0.05 (x - 10)^2) on [0, 25]), step
 (1-D, b = 0.2 beyond x = 12.5), stepSmoothed (the step, the bed smoothed
-by a Gaussian of sigma 0.2 m: bed.smoothing), stepKernel (the sharp step
-seen through each particle's kernel: bed.sampling kernel) and hill (2-D, a submerged Gaussian hill,
+by a Gaussian of sigma 0.2 m: bed.smoothing) and hill (2-D, a submerged Gaussian hill,
 periodic), each with eta0 = 0.5 m and walls (mirrors) at the ends of the 1-D
 lakes; CASE/lattice/, when there, is the same case started from the
-lattice, without the relaxation of sphSetParticles.  At every written time
+lattice, without the relaxation of sphSetParticles, and CASE/kernel/ the
+same relaxed, the bed seen through each particle's kernel (bed.sampling
+kernel).  At every written time
 after the start, from the particles:
 
     speed = max |u_I| / sqrt(g d_max)
     eta   = max |eta_I - eta0| / d_max,   eta_I = b_I + depth_I
-    (b_I the bed as the particle sees it: b(x_I), or for stepKernel the bed
+    (b_I the bed as the particle sees it: b(x_I), or for CASE/kernel the bed
     averaged over its kernel; the eta the solver writes)
 
 (d_max the largest depth, 0.5 m), and for the step the same away from it
@@ -39,8 +40,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import vhsphcase  # noqa: E402
 
 G = 9.81
-ETA0 = {"bump": 0.5, "step": 0.5, "stepSmoothed": 0.5, "stepKernel": 0.5, "hill": 0.5,
-        "okushiri": 0.13535}
+ETA0 = {"bump": 0.5, "step": 0.5, "stepSmoothed": 0.5, "hill": 0.5, "okushiri": 0.13535}
 SHORE = 0.03
 EARLY = 5.0
 
@@ -51,11 +51,6 @@ BARS = {
     # the step smoothed over sigma = 0.2 m (bed.smoothing): eta 1.59e-3, speed
     # 8.8e-5 over 10 s; at dx 0.025 4.3e-4 and 0.0125 1.1e-4 (order 2)
     "stepSmoothed": {"speed": 2e-4, "eta": 2.4e-3},
-    # the sharp step seen through the kernel (bed.sampling kernel): eta 2.7e-2
-    # at the step, 2.1e-3 away, speed 1.3e-4 over 10 s (point: 0.175, 9.1e-3,
-    # 3.4e-4); at dx 0.025 and 0.0125 (2 s) 2.7e-2 and 2.6e-2 at the step,
-    # 1.9e-3 and 1.0e-4 away
-    "stepKernel": {"speed": 2e-4, "eta": 4e-2, "etaAway": 3.2e-3},
     "hill": {"speed": 1.2e-4, "eta": 1.6e-3},
     # measured at dx 0.04 (relaxed 100 s, quenched, the C1 floor minH 0.04):
     # 2.7e-2, 2.7e-2 (the bed step at x = 1.98), deep 2.3e-4 and 2.5e-2 (the
@@ -66,10 +61,26 @@ BARS = {
 }
 
 
+# the same relaxed, the bed seen through the kernel (CASE/kernel: bed.sampling
+# kernel), the tutorial's resolution, 10 s
+KERNEL_BARS = {
+    # measured 2026-12-25 (the tables; the hill by the rule, samplingTables
+    # no): bump 9.7e-5 / 4.5e-4; step 7.8e-5 / 1.68e-2 (1.84e-3 away);
+    # stepSmoothed 3.9e-5 / 7.9e-5; hill 3.8e-5 / 2.8e-5; okushiri 2.6e-2 /
+    # 2.3e-2, deep 1.07e-3 / 8.6e-3, deep over 5 s 9.7e-4
+    "bump": {"speed": 1.5e-4, "eta": 7e-4},
+    "step": {"speed": 1.2e-4, "eta": 2.6e-2, "etaAway": 2.8e-3},
+    "stepSmoothed": {"speed": 6e-5, "eta": 1.2e-4},
+    "hill": {"speed": 6e-5, "eta": 4.2e-5},
+    "okushiri": {"speed": 4e-2, "eta": 3.5e-2, "speedInterior": 1.6e-3,
+                 "etaInterior": 1.3e-2, "speedInteriorEarly": 1.5e-3},
+}
+
+
 def measure(path, kind):
     c = vhsphcase.Case(path)
     out = {"times": [], "speed": [], "eta": []}
-    if kind in ("step", "stepKernel"):
+    if kind == "step":
         out["etaAway"] = []
     parts = ("Interior", "Shore") if kind == "okushiri" else ()
     for p in parts:
@@ -82,7 +93,7 @@ def measure(path, kind):
         out["times"].append(float(tn))
         out["speed"].append(float(u.max()))
         out["eta"].append(float(e.max()))
-        if kind in ("step", "stepKernel"):
+        if kind == "step":
             away = np.abs(d["positions"][:, 0] - 12.5) > 0.2
             out["etaAway"].append(float(e[away].max()))
         for p in parts:
@@ -129,12 +140,12 @@ def main():
     ap.add_argument("--dir", default=os.path.dirname(os.path.abspath(__file__)))
     ap.add_argument("--assert", dest="check", action="store_true")
     ap.add_argument("--plots", action="store_true")
-    ap.add_argument("cases", nargs="*", default=["bump", "step", "stepSmoothed", "stepKernel", "hill", "okushiri"])
+    ap.add_argument("cases", nargs="*", default=["bump", "step", "stepSmoothed", "hill", "okushiri"])
     a = ap.parse_args()
 
     res, checks = {}, []
     for kind in a.cases:
-        for sub, name in (("", kind), ("lattice", kind + "/lattice")):
+        for sub, name in (("", kind), ("lattice", kind + "/lattice"), ("kernel", kind + "/kernel")):
             path = os.path.join(a.dir, kind, sub)
             if not os.path.isdir(os.path.join(path, "constant")):
                 continue
@@ -146,15 +157,15 @@ def main():
             res[name] = r
             line = "%-13s %6d particles to t = %g s: max speed/sqrt(g d) %.3e, max |eta - eta0|/d %.3e" \
                 % (name, r["n"], r["times"][-1], r["max_speed"], r["max_eta"])
-            if kind in ("step", "stepKernel"):
+            if kind == "step":
                 line += " (%.3e away from the step)" % r["max_etaAway"]
             if kind == "okushiri":
                 line += "; depth > %g m: %.3e, %.3e; shallower: %.3e, %.3e" % (
                     SHORE, r["max_speedInterior"], r["max_etaInterior"],
                     r["max_speedShore"], r["max_etaShore"])
             print(line)
-            if sub == "":
-                for k, bar in BARS[kind].items():
+            if sub != "lattice":
+                for k, bar in (BARS if sub == "" else KERNEL_BARS)[kind].items():
                     checks.append(("%s: max %s below %.2g" % (name, k, bar), r["max_" + k] < bar, r["max_" + k]))
     with open(os.path.join(a.dir, "validation.json"), "w") as f:
         json.dump(res, f, indent=1)

@@ -180,6 +180,7 @@ void Foam::bedSampling::makeLevels
 ) const
 {
     pointField nodes;
+    const scalar lnR = std::log(levelRatio);
     for (label k = kLo; k <= kHi; ++k)
     {
         if (levels_.count(k))
@@ -191,11 +192,18 @@ void Foam::bedSampling::makeLevels
             nodes = grid.nodes();
         }
         const label nn = nodes.size();
-        const scalarField len(nn, std::pow(levelRatio, scalar(k)));
-        scalarField values(nn);
+        const scalar l = std::pow(levelRatio, scalar(k));
+        const scalarField len(nn, l);
+        scalarField values(nn), dbdl(nn);
         vectorField unused(nn);
-        averageByRule(bed, nodes, len, nn, values, unused, nullptr);
-        levels_.emplace(k, bedGrid(grid, values));
+        averageByRule(bed, nodes, len, nn, values, unused, &dbdl);
+        // d b~/du, u = log(l)/log(r)
+        dbdl *= l*lnR;
+        levels_.emplace
+        (
+            k,
+            std::make_pair(bedGrid(grid, values), bedGrid(grid, dbdl))
+        );
     }
 }
 
@@ -216,7 +224,7 @@ void Foam::bedSampling::averageTabulated
     {
         return;
     }
-    // The levels the lengths need: k - 1 to k + 2 around each
+    // The levels the lengths need: k and k + 1 around each
     const scalar lnR = std::log(levelRatio);
     scalar lo = GREAT, hi = 0;
     for (label i = 0; i < n; ++i)
@@ -224,10 +232,10 @@ void Foam::bedSampling::averageTabulated
         lo = min(lo, len[i]);
         hi = max(hi, len[i]);
     }
-    const label kLo = label(std::floor(std::log(lo)/lnR)) - 1;
-    const label kHi = label(std::floor(std::log(hi)/lnR)) + 2;
+    const label kLo = label(std::floor(std::log(lo)/lnR));
+    const label kHi = label(std::floor(std::log(hi)/lnR)) + 1;
     makeLevels(bed, grid, kLo, kHi);
-    List<const bedGrid*> level(kHi - kLo + 1);
+    List<const std::pair<bedGrid, bedGrid>*> level(kHi - kLo + 1);
     forAll(level, a)
     {
         level[a] = &levels_.at(kLo + a);
@@ -243,23 +251,27 @@ void Foam::bedSampling::averageTabulated
         if (line) p.y() = min(max(p.y(), yLo), yHi);
         const scalar u = std::log(len[i])/lnR;
         const label k = label(std::floor(u));
-        scalar c[4], dc[4];
-        bedGrid::weights(u - k, c, dc);
-        scalar bs = 0, ds = 0;
-        vector gs(Zero);
-        for (label a = 0; a < 4; ++a)
-        {
-            vector ga;
-            const scalar ba = level[k - 1 + a - kLo]->value(p, ga);
-            bs += c[a]*ba;
-            gs += c[a]*ga;
-            ds += dc[a]*ba;
-        }
-        b[i] = bs;
-        gradB[i] = gs;
+        const scalar t = u - k, t2 = t*t, t3 = t2*t;
+
+        // the cubic Hermite in u of the levels k, k + 1: values f and
+        // derivatives df/du, and its derivative in t
+        const scalar w[4] =
+            {2*t3 - 3*t2 + 1, t3 - 2*t2 + t, -2*t3 + 3*t2, t3 - t2};
+        const scalar dw[4] =
+            {6*t2 - 6*t, 3*t2 - 4*t + 1, -6*t2 + 6*t, 3*t2 - 2*t};
+        const std::pair<bedGrid, bedGrid>& L0 = *level[k - kLo];
+        const std::pair<bedGrid, bedGrid>& L1 = *level[k + 1 - kLo];
+        vector g0, d0, g1, d1;
+        const scalar f0 = L0.first.value(p, g0);
+        const scalar e0 = L0.second.value(p, d0);
+        const scalar f1 = L1.first.value(p, g1);
+        const scalar e1 = L1.second.value(p, d1);
+        b[i] = w[0]*f0 + w[1]*e0 + w[2]*f1 + w[3]*e1;
+        gradB[i] = w[0]*g0 + w[1]*d0 + w[2]*g1 + w[3]*d1;
         if (dbdh)
         {
-            (*dbdh)[i] = ds/(len[i]*lnR);
+            (*dbdh)[i] =
+                (dw[0]*f0 + dw[1]*e0 + dw[2]*f1 + dw[3]*e1)/(len[i]*lnR);
         }
     }
 }

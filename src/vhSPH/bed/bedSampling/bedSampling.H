@@ -63,15 +63,18 @@ Description
     symmetry).  Its spacing times h should resolve the bed's features (the
     raster's cells): the spacing is h samplingSpacing.
 
-    A bed on a grid of nodes (raster, triSurface) is tabulated: b~ at the
-    grid's nodes for the lengths l_k = r^k (r = 2^(1/8), every k a
-    particle's h or l needs, made when first needed, by the rule above),
-    each interpolated as the bed is (bicubic Catmull-Rom), and between the
-    four lengths around l by the Catmull-Rom cubic in log l:
-        b~(x, l) = sum_a c_a(u) b~_(k+a)(x),  u = log(l)/log(r), k = floor(u),
+    A bed on a grid of nodes (raster, triSurface) is tabulated: b~ and its
+    derivative in u = log(l)/log(r) at the grid's nodes for the lengths
+    l_k = r^k (r = 2^(1/4), every k a particle's h or l needs, made when
+    first needed, by the rule above), each interpolated as the bed is
+    (bicubic Catmull-Rom), and between the two lengths around l by the
+    cubic Hermite in u:
+        b~(x, l) = H(u; b~_k(x), b~'_k(x), b~_(k+1)(x), b~'_(k+1)(x)),
+        k = floor(u),
     C1 in x and l, its derivatives the exact ones of this interpolant (so
     the forces stay the derivative of the energy): 8 bicubic evaluations a
-    particle a step for its two lengths.  The others (plane, flat) use the
+    particle a step for its two lengths.  Memory: two grids the bed's size
+    a level (4 levels span a factor 2 in h).  The others (plane, flat) use the
     rule at every step, and so does a grid with samplingTables no.
 
     A sample beyond the domain (the background mesh's bounds) is wrapped
@@ -112,8 +115,8 @@ class bedSampling
 {
 public:
 
-    //- The ratio of the tables' successive lengths, 2^(1/8)
-    static constexpr scalar levelRatio = 1.090507732665258;
+    //- The ratio of the tables' successive lengths, 2^(1/4)
+    static constexpr scalar levelRatio = 1.189207115002721;
 
     //- How a particle sees the bed
     enum class samplingType
@@ -149,9 +152,10 @@ private:
         //- Tabulate a bed on a grid (samplingTables, default yes)
         bool tables_;
 
-        //- A bed on a grid (raster, triSurface): b~ at its nodes for the
-        //- lengths levelRatio^k, made when a particle first needs them
-        mutable std::map<label, bedGrid> levels_;
+        //- A bed on a grid (raster, triSurface): b~ and its derivative in
+        //- u = log(l)/log(levelRatio) at its nodes for the lengths
+        //- levelRatio^k, made when a particle first needs them
+        mutable std::map<label, std::pair<bedGrid, bedGrid>> levels_;
 
 
     // Private Member Functions

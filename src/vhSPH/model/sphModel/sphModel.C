@@ -260,7 +260,7 @@ void Foam::sphModel::restart()
         }
     }
     eos_->correct(cloud_.density, cloud_.pressure, cloud_.soundSpeed);
-    evaluateBed();
+    evaluateBed(false);
 
     // The lists and contacts of the written state (the time step's barrier
     // limit and the statistics use them), as the run that wrote it had them

@@ -420,8 +420,9 @@ private:
             void holdWallParticles();
 
             //- The bed at the particles, b(x_I) and grad b, and the free
-            //- surface eta_I = b_I + depth_I (shallow water)
-            void evaluateBed();
+            //- surface eta_I = b_I + depth_I (shallow water); forForces:
+            //- also the bed's part of dE/drho (after a density solve)
+            void evaluateBed(const bool forForces = true);
 
             //- Accelerations and density rates from the current state; U
             //- is the velocity for the dissipation and the density rate

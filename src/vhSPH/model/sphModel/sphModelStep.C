@@ -930,7 +930,7 @@ void Foam::sphModel::holdWallParticles()
 }
 
 
-void Foam::sphModel::evaluateBed()
+void Foam::sphModel::evaluateBed(const bool forForces)
 {
     const label n = cloud_.nLocal();
     if (!bed_->flat())
@@ -964,9 +964,11 @@ void Foam::sphModel::evaluateBed()
             *bed_, cloud_.position, cloud_.smoothingLength, ell, n,
             bedElevation_, bedGradient_, bedDbdh_
         );
-        if (!densityControls_.variableH)
+        if (!densityControls_.variableH || !forForces)
         {
-            bedQ_.clear();      // constant h: no h-derivative
+            // constant h: no h-derivative; or the bed only (a restart's
+            // energy), before the density solve that gives dh/drho
+            bedQ_.clear();
             return;
         }
         bedQ_.setSize(cloud_.size());

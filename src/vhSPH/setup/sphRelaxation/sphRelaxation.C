@@ -177,7 +177,9 @@ Foam::sphRelaxation::result Foam::sphRelaxation::relax(sphModel& model) const
             min(dtScale*model.stableDeltaT(maxCo_), time_ - r.time);
         model.distribute(false);
         // the bed seen through the kernel at each particle's current h
-        // (bedSampling): the rest found is the one where l = h
+        // (bedSampling): the rest found is the one where l = h (reset only
+        // every 100 steps, the Okushiri lake's deep water moved at 2.7e-2
+        // against 1.1e-3 after it)
         model.resetBedLengths();
         if (!model.step(dt))
         {
