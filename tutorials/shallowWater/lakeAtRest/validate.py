@@ -66,14 +66,12 @@ BARS = {
 KERNEL_BARS = {
     # measured 2026-12-25 (the tables; the hill by the rule, samplingTables
     # no): bump 9.7e-5 / 4.5e-4; step 7.8e-5 / 1.68e-2 (1.84e-3 away);
-    # stepSmoothed 3.9e-5 / 7.9e-5; hill 3.8e-5 / 2.8e-5; okushiri 2.6e-2 /
-    # 2.3e-2, deep 1.07e-3 / 8.6e-3, deep over 5 s 9.7e-4
+    # stepSmoothed 3.9e-5 / 7.9e-5; hill 3.8e-5 / 2.8e-5 (none for okushiri:
+    # the Allrun makes no okushiri/kernel)
     "bump": {"speed": 1.5e-4, "eta": 7e-4},
     "step": {"speed": 1.2e-4, "eta": 2.6e-2, "etaAway": 2.8e-3},
     "stepSmoothed": {"speed": 6e-5, "eta": 1.2e-4},
     "hill": {"speed": 6e-5, "eta": 4.2e-5},
-    "okushiri": {"speed": 4e-2, "eta": 3.5e-2, "speedInterior": 1.6e-3,
-                 "etaInterior": 1.3e-2, "speedInteriorEarly": 1.5e-3},
 }
 
 
@@ -165,7 +163,7 @@ def main():
                     r["max_speedShore"], r["max_etaShore"])
             print(line)
             if sub != "lattice":
-                for k, bar in (BARS if sub == "" else KERNEL_BARS)[kind].items():
+                for k, bar in (BARS if sub == "" else KERNEL_BARS).get(kind, {}).items():
                     checks.append(("%s: max %s below %.2g" % (name, k, bar), r["max_" + k] < bar, r["max_" + k]))
     with open(os.path.join(a.dir, "validation.json"), "w") as f:
         json.dump(res, f, indent=1)

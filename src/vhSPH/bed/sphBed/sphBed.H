@@ -35,6 +35,10 @@ Description
     energy, reached from the lattice by relaxation, and a Hamiltonian
     system started there stays there.
 
+    With sampling kernel (bedSampling) a particle sees instead the bed
+    averaged over its kernel, as its depth is: balanced over any bed, the
+    h-derivative of that potential in the force.
+
     The bed is evaluated once per particle per step, outside the pair loops:
     one virtual call per step, the loop inside the type.
 
