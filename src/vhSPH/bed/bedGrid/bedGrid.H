@@ -87,14 +87,11 @@ class bedGrid
         );
 
 
-
-public:
-
-    // Static Member Functions
-
         //- Catmull-Rom weights at t and their derivatives in t
         inline static void weights(const scalar t, scalar w[4], scalar dw[4]);
 
+
+public:
 
     // Constructors
 

@@ -69,15 +69,12 @@ void Foam::bedSampling::makeRule(const sphKernel& kernel)
 inline Foam::point Foam::bedSampling::placed(const point& y, vector& flip) const
 {
     point p(y);
+    periodic_.wrapPoint(p);
     flip = vector::one;
     for (direction k = 0; k < min(dim_, label(2)); ++k)
     {
-        const scalar L = periodic_.length[k];
-        if (L > 0)
+        if (periodic_.length[k] > 0)
         {
-            const scalar o = periodic_.origin[k];
-            while (p[k] < o) p[k] += L;
-            while (p[k] >= o + L) p[k] -= L;
             continue;
         }
         const scalar lo = domain_.min()[k], hi = domain_.max()[k];

@@ -637,21 +637,23 @@ void Foam::sphCloudIO::writeCloud
     const UList<scalar>& bed
 )
 {
-    // The wall particles' field only when some rank has wall particles
-    bool wallParticles = false;
-    for (label i = 0; i < cloud.nLocal() && !wallParticles; ++i)
+    // Whether some particle of some rank has it
+    auto anyParticle = [&cloud](const auto& has)
     {
-        wallParticles = cloud.wallOf[i] >= 0;
-    }
-    reduce(wallParticles, orOp<bool>());
+        bool found = false;
+        for (label i = 0; i < cloud.nLocal() && !found; ++i)
+        {
+            found = has(i);
+        }
+        return returnReduce(found, orOp<bool>());
+    };
 
-    // The lengths of the bed seen through the kernel only when some are set
-    bool bedLengths = false;
-    for (label i = 0; i < cloud.nLocal() && !bedLengths; ++i)
-    {
-        bedLengths = cloud.bedLength[i] > 0;
-    }
-    reduce(bedLengths, orOp<bool>());
+    // The wall particles' field only when some rank has wall particles, the
+    // lengths of the bed seen through the kernel only when some are set
+    const bool wallParticles =
+        anyParticle([&cloud](const label i) { return cloud.wallOf[i] >= 0; });
+    const bool bedLengths =
+        anyParticle([&cloud](const label i) { return cloud.bedLength[i] > 0; });
 
     cloud.forAllFields
     (

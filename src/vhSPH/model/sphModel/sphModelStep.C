@@ -1005,6 +1005,10 @@ void Foam::sphModel::bedAtParticles
 
 void Foam::sphModel::resetBedLengths()
 {
+    if (!bedSampling_.kernel())
+    {
+        return;     // the lengths are for the bed seen through the kernel
+    }
     for (label i = 0; i < cloud_.nLocal(); ++i)
     {
         cloud_.bedLength[i] = 0;
