@@ -3,7 +3,7 @@
 # step and smoothed step relaxed to rest and run for 5 s, each also with the
 # bed seen through the kernel (CASE/kernel: bed.sampling kernel) (the
 # smoothed step's eta converging at order 2 with dx, the sharp step's not,
-# its kernel's a quarter of it at most, the bump's at order 1), the 2-D hill at dx = 0.2 for
+# its kernel's with the masses corrected below 1e-3, the bump's at order 1), the 2-D hill at dx = 0.2 for
 # 5 s (max |u|/sqrt(g d), max |eta - eta0|/d against bars), Thacker's lens
 # for one period (depth L1, shoreline, centre, energy drift), massIterations
 # (the density solution reproduces the prescribed depth); the still lake
@@ -26,12 +26,15 @@ setEntry "$lake/stepSmoothed/system/controlDict" endTime 5
 setEntry "$lake/hill/system/sphSetParticlesDict" dx 0.2
 setEntry "$lake/hill/system/controlDict" endTime 5
 # each also with the bed seen through the kernel (CASE/kernel, as the
-# tutorial's Allrun makes it)
+# tutorial's Allrun makes it, the masses corrected until the rest is flat:
+# relaxation.correctMasses)
 kernelCase()
 {
     mkdir -p "$1/kernel/0"
     cp -r "$1/system" "$1/constant" "$1/kernel/"
     foamDictionary -entry bed.sampling -add kernel "$1/kernel/constant/sphProperties" > /dev/null
+    foamDictionary -entry relaxation.correctMasses -add yes "$1/kernel/system/sphSetParticlesDict" > /dev/null
+    foamDictionary -entry relaxation.time -set 60 "$1/kernel/system/sphSetParticlesDict" > /dev/null
 }
 kernelCase "$lake/hill"
 foamDictionary -entry bed.samplingTables -add no "$lake/hill/kernel/constant/sphProperties" > /dev/null
@@ -85,15 +88,17 @@ for c, want in (("stepSmoothed", True), ("step", False)):
     ok = (r > 3) == want if math.isfinite(r) else False
     print("%s 15-bed: %s, max |eta - eta0|/d at dx 0.05 and 0.025 (2 s): %.3e, %.3e, ratio %.2f (%s 3)"
           % ("PASS" if ok else "FAIL", c, e[c, "0.05"], e[c, "0.025"], r, "above" if want else "not above"))
-# The sharp step seen through the kernel (step/kernel: bed.sampling kernel):
-# at the step below a third of the point bed's at both dx (1.67e-2 and
-# 3.77e-2 against 0.175 and 0.165: it does not converge there either), away
-# from it below 3.5e-3 (1.75e-3, 1.86e-3)
-for dx in ("0.05", "0.025"):
-    k, p, a = e["step/kernel", dx], e["step", dx], e["step/kernelAway", dx]
-    ok = k < p/3 and a < 3.5e-3
-    print("%s 15-bed: step/kernel at dx %s (2 s): max |eta - eta0|/d %.3e at the step (below a third of the point bed's %.3e), %.3e away from it (below 3.5e-3)"
-          % ("PASS" if ok else "FAIL", dx, k, p, a))
+# The sharp step seen through the kernel, the masses corrected at each rest
+# (step/kernel: bed.sampling kernel, relaxation.correctMasses, 60 s): at dx
+# 0.05 (relaxed to rest in 37 s) below issue 14's 1e-3 (3.9e-4 measured
+# over 10 s), the point bed's 0.175 and its lattice masses' 1.67e-2; at dx
+# 0.025 (not at rest in 60 s) below a third of the point bed's 0.165
+# (6.7e-4 over 10 s after 193 s of relaxation); and to 1e-3 away from it
+for dx, bar in (("0.05", 1e-3), ("0.025", e["step", "0.025"]/3)):
+    k, a = e["step/kernel", dx], e["step/kernelAway", dx]
+    ok = k < bar and a < 1e-3
+    print("%s 15-bed: step/kernel at dx %s (2 s): max |eta - eta0|/d %.3e at the step (below %.3e; the point bed's %.3e), %.3e away from it (below 1e-3)"
+          % ("PASS" if ok else "FAIL", dx, k, bar, e["step", dx], a))
 r = e["bump", "0.05"]/e["bump", "0.025"]
 ok = math.isfinite(r) and r > 1.5 and e["bump", "0.025"] < 1e-3
 print("%s 15-bed: bump, max |eta - eta0|/d at dx 0.05 and 0.025 (2 s): %.3e, %.3e, ratio %.2f (above 1.5, below 1e-3 at 0.025)"

@@ -837,6 +837,15 @@ badRun "sphSetParticlesDict: relaxation quenchTime 2 beyond its time 1" sphSetPa
 newMistake "$b1e"; setEntry "$setd" relaxation "{ time 1; quenchTime 0.5; quenchDamping 0; }"
 badRun "sphSetParticlesDict: relaxation quenchDamping 0" sphSetParticles sphSetParticlesDict quenchDamping
 
+newMistake "$b1e"; setEntry "$setd" relaxation "{ time 1; correctMasses maybe; }"
+badRun "sphSetParticlesDict: relaxation correctMasses maybe (not a switch)" sphSetParticles sphSetParticlesDict correctMasses
+
+newMistake "$b1e"; setEntry "$setd" relaxation "{ time 1; correctMasses yes; massIterations 0; }"
+badRun "sphSetParticlesDict: relaxation massIterations 0" sphSetParticles sphSetParticlesDict massIterations
+
+newMistake "$b1e"; setEntry "$setd" relaxation "{ time 1; correctMasses yes; massInterval -1; }"
+badRun "sphSetParticlesDict: relaxation massInterval -1" sphSetParticles sphSetParticlesDict massInterval
+
 newMistake "$b1e"; setEntry "$setd" massFrom volume
 badRun "sphSetParticlesDict: massFrom volume (unknown)" sphSetParticles sphSetParticlesDict massFrom
 

@@ -191,13 +191,28 @@ int main(int argc, char *argv[])
         sphModel& m = modelPtr.ref();
         m.cloud() = cloud;
         Info<< "Relaxation of the cloud to rest" << nl;
-        const sphRelaxation::result r = relaxation.relax(m);
+        // the regions' densities where the relaxed particles see the bed
+        const sphRelaxation::result r = relaxation.relax
+        (
+            m,
+            [&](const label id, const scalar b)
+            {
+                return id < filled.owner.size()
+                  ? regions[filled.owner[id]].rho(b) : scalar(0);
+            }
+        );
         Info<< "    after " << r.time << " s (" << r.steps << " steps, "
             << r.peaks << " stops): largest |a| h/c "
             << r.maxSpeed << ", " << r.maxSpeed/max(r.waveSpeed, VSMALL)
             << " of the largest wave speed "
             << (r.converged ? "(converged)" : "(not converged: more time?)")
             << nl;
+        if (r.densityMismatch >= 0)
+        {
+            Info<< "    largest |rho - rho0|/max rho0 of the regions' densities"
+                << " where the particles see the bed: " << r.densityMismatch
+                << nl;
+        }
         if (r.nMoved)
         {
             Info<< "    " << r.nMoved << " particle(s) closer to a mirror wall"

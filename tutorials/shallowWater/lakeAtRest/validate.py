@@ -11,7 +11,8 @@ periodic), each with eta0 = 0.5 m and walls (mirrors) at the ends of the 1-D
 lakes; CASE/lattice/, when there, is the same case started from the
 lattice, without the relaxation of sphSetParticles, and CASE/kernel/ the
 same relaxed, the bed seen through each particle's kernel (bed.sampling
-kernel).  At every written time
+kernel) and the masses corrected until that rest is flat (relaxation
+correctMasses).  At every written time
 after the start, from the particles:
 
     speed = max |u_I| / sqrt(g d_max)
@@ -62,14 +63,15 @@ BARS = {
 
 
 # the same relaxed, the bed seen through the kernel (CASE/kernel: bed.sampling
-# kernel), the tutorial's resolution, 10 s
+# kernel) and the masses corrected until the rest is flat (relaxation
+# correctMasses, time 60), the tutorial's resolution, 10 s
 KERNEL_BARS = {
     # measured 2026-12-25 (the tables; the hill by the rule, samplingTables
-    # no): bump 9.7e-5 / 4.5e-4; step 7.8e-5 / 1.68e-2 (1.84e-3 away);
+    # no): bump 8.7e-5 / 1.54e-4; step 2.2e-4 / 3.9e-4 (3.9e-4 away);
     # stepSmoothed 3.9e-5 / 7.9e-5; hill 3.8e-5 / 2.8e-5 (none for okushiri:
     # the Allrun makes no okushiri/kernel)
-    "bump": {"speed": 1.5e-4, "eta": 7e-4},
-    "step": {"speed": 1.2e-4, "eta": 2.6e-2, "etaAway": 2.8e-3},
+    "bump": {"speed": 1.5e-4, "eta": 3e-4},
+    "step": {"speed": 4e-4, "eta": 7e-4, "etaAway": 7e-4},
     "stepSmoothed": {"speed": 6e-5, "eta": 1.2e-4},
     "hill": {"speed": 6e-5, "eta": 4.2e-5},
 }

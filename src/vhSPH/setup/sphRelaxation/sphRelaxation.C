@@ -29,6 +29,12 @@ Foam::sphRelaxation::sphRelaxation(const dictionary& dict)
     (
         sphDict::getPositiveOrDefault(dict, "quenchDamping", 0.05)
     ),
+    correctMasses_(dict.getOrDefault<bool>("correctMasses", false)),
+    massIterations_
+    (
+        sphDict::getLabelInRangeOrDefault(dict, "massIterations", 10, 1, 1000)
+    ),
+    massInterval_(sphDict::getPositiveOrDefault(dict, "massInterval", GREAT)),
     dictName_(dict.name())
 {
     sphDict::checkKeywords
@@ -36,7 +42,8 @@ Foam::sphRelaxation::sphRelaxation(const dictionary& dict)
         dict,
         {
             "time", "tolerance", "damping", "maxCo", "jitter",
-            "quenchTime", "quenchDamping"
+            "quenchTime", "quenchDamping", "correctMasses", "massIterations",
+            "massInterval"
         }
     );
 }
@@ -109,7 +116,11 @@ Foam::label keepClear(Foam::sphModel& model)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::sphRelaxation::result Foam::sphRelaxation::relax(sphModel& model) const
+Foam::sphRelaxation::result Foam::sphRelaxation::relax
+(
+    sphModel& model,
+    const densityTarget& target
+) const
 {
     sphCloud& cloud = model.cloud();
     result r;
@@ -160,6 +171,41 @@ Foam::sphRelaxation::result Foam::sphRelaxation::relax(sphModel& model) const
         cMax = returnReduce(cMax, maxOp<scalar>());
         kinetic = returnReduce(kinetic, sumOp<scalar>());
     };
+
+    // correctMasses: the largest |rho_I - rho0_I|/max rho0 against the
+    // prescribed densities where the particles see the bed now and, with
+    // apply, each mass corrected by (S1) of massCorrection, at these
+    // positions (a particle with none prescribed, dry, keeps its mass)
+    const bool massesCorrected = correctMasses_ && bool(target);
+    scalarField bAt;
+    auto correctMasses = [&](const bool apply) -> scalar
+    {
+        const label n = cloud.nLocal();
+        bAt.setSize(n);
+        model.bedAtParticles(cloud, n, bAt);
+        scalar worst = 0, top = 0;
+        for (label i = 0; i < n; ++i)
+        {
+            if (cloud.wallOf[i] >= 0) continue;
+            const scalar r0 = target(cloud.id[i], bAt[i]);
+            if (r0 <= 0) continue;
+            worst = max(worst, mag(cloud.density[i] - r0));
+            top = max(top, r0);
+            if (apply)
+            {
+                cloud.mass[i] *= r0/cloud.density[i];                   // (S1)
+            }
+        }
+        worst = returnReduce(worst, maxOp<scalar>());
+        top = returnReduce(top, maxOp<scalar>());
+        if (apply)
+        {
+            model.initialise();
+        }
+        return worst/max(top, VSMALL);
+    };
+    scalar mismatch = massesCorrected ? correctMasses(false) : 0;
+    scalar lastCorrection = 0;
 
     // FIRE (Bitzek, Koskinen, Gaehler, Moseler, Gumbsch 2006): the
     // velocities are turned towards the forces while the power F.v is
@@ -266,12 +312,55 @@ Foam::sphRelaxation::result Foam::sphRelaxation::relax(sphModel& model) const
             nPositive = 0;
         }
         r.converged = vMax < tolerance_*cMax && aSpeed < tolerance_*cMax;
+        if
+        (
+            massesCorrected
+         && (r.converged || r.time - lastCorrection >= massInterval_)
+        )
+        {
+            lastCorrection = r.time;
+            mismatch = correctMasses(false);
+            if (mismatch >= tolerance_)
+            {
+                // at rest (or massInterval on) but not at the prescribed
+                // densities: the masses corrected at these positions, and
+                // the relaxation again from rest.  Each rest found takes
+                // most of the correction back (the rest's depth follows the
+                // bed whatever the masses): over the sharp step (1-D, dx
+                // 0.05, the bed seen through the kernel) the mismatch fell
+                // from 1.7e-2 to 2.4e-3 in 4 rests, to 2.5e-4 in 57
+                label k = 0;
+                while
+                (
+                    k++ < massIterations_
+                 && correctMasses(true) >= 0.01*tolerance_
+                )
+                {}
+                Info<< "    relaxation t = " << r.time << ": "
+                    << (r.converged ? "at rest" : "not at rest") << ", density"
+                    << " mismatch " << mismatch << ", the masses corrected ("
+                    << min(k, massIterations_) << " iterations, "
+                    << correctMasses(false)
+                    << ")" << endl;
+                cloud.velocity = Zero;
+                alpha = alphaStart;
+                dtScale = 1;
+                nPositive = 0;
+                r.converged = false;
+                continue;
+            }
+        }
         if (r.steps >= nextReport || r.converged)
         {
             Info<< "    relaxation t = " << r.time << ": largest speed "
                 << vMax/max(cMax, VSMALL) << ", largest |a| h/c "
                 << aSpeed/max(cMax, VSMALL) << " of the largest wave speed "
-                << cMax << "; kinetic energy " << kinetic << endl;
+                << cMax << "; kinetic energy " << kinetic;
+            if (massesCorrected)
+            {
+                Info<< "; density mismatch " << mismatch;
+            }
+            Info<< endl;
             nextReport = 2*max(r.steps, label(50));
         }
         if (r.converged)
@@ -309,6 +398,23 @@ Foam::sphRelaxation::result Foam::sphRelaxation::relax(sphModel& model) const
     speeds(vMax, cMax, kinetic);
     r.maxSpeed = residualSpeed(cloud);
     r.waveSpeed = cMax;
+    if (massesCorrected)
+    {
+        r.densityMismatch = correctMasses(false);
+        if (r.densityMismatch >= tolerance_)
+        {
+            WarningInFunction
+                << "relaxation in system/sphSetParticlesDict: with"
+                << " correctMasses its rest is at the regions' densities"
+                << " only to " << r.densityMismatch << " of the largest"
+                << " (tolerance " << tolerance_ << "): more time?"
+                << " Seen at the point (bed.sampling point of"
+                << " constant/sphProperties), a bed sharper than h has no"
+                << " rest with the surface flat (over a step the masses"
+                << " drift and the mismatch stays 0.11): bed { sampling"
+                << " kernel; }" << endl;
+        }
+    }
     return r;
 }
 

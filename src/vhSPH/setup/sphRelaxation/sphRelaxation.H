@@ -35,8 +35,27 @@ Description
             quenchTime  10;     // the last this many seconds of the time
                                 // with the damping quenchDamping [0]
             quenchDamping 0.05; // tau [s] of the quench [0.05]
+            correctMasses no;   // yes: the masses corrected at each rest
+                                // found until the rest has the regions'
+                                // densities where the particles see the
+                                // bed, to tolerance [no]
+            massIterations 10;  // iterations of (S1) at each correction [10]
+            massInterval 10;    // [s] also correct every this many seconds
+                                // of relaxation, at rest or not [never]
         }
     \endverbatim
+
+    correctMasses.  The masses are kept by the damped dynamics, so the rest
+    it finds has the depth that those masses balance, not the prescribed
+    one: over a bed step sharper than h (1-D, the bed seen through the
+    kernel) the lattice's masses came to rest with eta 1.7e-2 d_max off at
+    the step.  With correctMasses each rest is followed by the correction
+    of massCorrection (S1) at its positions, and the relaxation goes on
+    from there until the mismatch at a rest is below tolerance: over that
+    step eta came to rest 3.8e-4 d_max off (dx 0.05, tolerance 1e-4, 37 s
+    of relaxation).  The lake's total mass changes with the masses.
+    massInterval corrects also where the cloud does not come to rest (the
+    ringing shoreline of the Okushiri still lake).
 
     The weak damping (tau = time/10) lets the damped dynamics leave the
     lattice's saddle and cross the cloud, but over a bed with a shoreline
@@ -70,6 +89,7 @@ SourceFiles
 #define vhSPH_sphRelaxation_H
 
 #include "sphModel.H"
+#include <functional>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -92,6 +112,17 @@ class sphRelaxation
         const scalar quenchTime_;
         const scalar quenchDamping_;
 
+        //- Correct the masses on the way, so that the rest found has the
+        //- prescribed densities (correctMasses)
+        const bool correctMasses_;
+
+        //- Iterations of each correction of the masses
+        const label massIterations_;
+
+        //- Relaxation time between two corrections of the masses (also at
+        //- rest)
+        const scalar massInterval_;
+
         //- The dictionary's name (file and entry), for the messages
         const fileName dictName_;
 
@@ -108,7 +139,14 @@ public:
         scalar waveSpeed = 0;       //- the largest c of the cloud
         bool converged = false;
         label nMoved = 0;           //- moved off a mirror wall at the end
+        scalar densityMismatch = -1;//- largest |rho - rho0|/max rho0 (-1: none)
     };
+
+
+    //- The prescribed density of a particle (by its id) where it sees the
+    //- bed at b (not positive: none prescribed there)
+    typedef std::function<scalar(const label id, const scalar b)>
+        densityTarget;
 
 
     // Constructors
@@ -121,7 +159,11 @@ public:
 
         //- Relax the model's cloud (its positions, masses, densities as a
         //- first guess) to rest; the velocities are zero at the end
-        result relax(sphModel& model) const;
+        result relax
+        (
+            sphModel& model,
+            const densityTarget& target = densityTarget()
+        ) const;
 };
 
 
