@@ -666,6 +666,54 @@ TEST_CASE("a bed seen through the kernel: exact for quadratics, its tables the r
 }
 
 
+TEST_CASE("a bed seen through the kernel is mirrored at a mirror wall inside the mesh, as at the mesh's face", "[bed][sampling]")
+{
+    // A sloping plane b = 0.1 x, 2-D, a mirror plane at x = 0 with the mesh
+    // from x = -1 (the Okushiri lake's x = 0 lies 0.3 m inside its mesh);
+    // the same with the mesh from x = 0; and with no wall, where the
+    // average of a plane over the kernel is the plane
+    const std::string props =
+        swProps(2, "variable", "type plane; gradient (0.1 0 0); sampling kernel;");
+    const std::string wall =
+        "front { type plane; point (0 0 0); normal (1 0 0); boundary mirror; }";
+    testModel inside(props, wall, vector(0, 0, -9.81),
+        boundBox(point(-1, -1, -1), point(2, 2, 1)));
+    testModel atFace(props, wall, vector(0, 0, -9.81),
+        boundBox(point(0, -1, -1), point(2, 2, 1)));
+    testModel noWall(props, "", vector(0, 0, -9.81),
+        boundBox(point(-1, -1, -1), point(2, 2, 1)));
+    for (testModel* tm : {&inside, &atFace, &noWall})
+    {
+        fillLattice(tm->cloud(), 2, labelVector(10, 10, 1), 0.1, 500);
+        tm->cloud().position += vector(0, -0.5, 0);
+        (*tm)().initialise();
+    }
+    const label n = inside.cloud().nLocal();
+    scalarField bIn(n), bFace(n), bNone(n);
+    inside().bedAtParticles(inside.cloud(), n, bIn);
+    atFace().bedAtParticles(atFace.cloud(), n, bFace);
+    noWall().bedAtParticles(noWall.cloud(), n, bNone);
+    scalar worst = 0, raised = 0, plane = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        const point& x = inside.cloud().position[i];
+        const scalar h = inside.cloud().smoothingLength[i];
+        worst = max(worst, mag(bIn[i] - bFace[i]));
+        plane = max(plane, mag(bNone[i] - 0.1*x.x()));
+        if (x.x() < h)
+        {
+            // the mirrored bed, 0.1 |x|, averaged: above the plane
+            raised = max(raised, bIn[i] - 0.1*x.x());
+        }
+    }
+    INFO("max |b(inside) - b(at the face)| " << worst << ", no wall: |b - 0.1 x| "
+        << plane << ", the mirror's rise at the wall " << raised);
+    CHECK(worst < 1e-14);
+    CHECK(plane < 1e-12);
+    CHECK(raised > 1e-3);
+}
+
+
 TEST_CASE("forces with a bed are the exact gradient of the energy", "[bed][forces]")
 {
     const fileName dir(testDir());

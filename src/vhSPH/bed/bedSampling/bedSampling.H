@@ -80,7 +80,8 @@ Description
     A sample beyond the domain (the background mesh's bounds) is wrapped
     in a periodic direction and mirrored at the domain's face otherwise, as
     the mirror ghosts of the walls there are: the bed seen beyond a wall is
-    the bed's mirror image.
+    the bed's mirror image.  The domain's faces given are moved to the
+    mirror walls normal to an axis inside the mesh (sphModel).
 
     Cost: 8 bicubic evaluations a particle a step for a bed on a grid (and
     once each table, its nodes times the samples), against one for point;

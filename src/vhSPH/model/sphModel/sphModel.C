@@ -8,6 +8,7 @@
 #include "particleRelations.H"
 #include "sphDictionaryChecks.H"
 #include "PstreamReduceOps.H"
+#include "planeWall.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -21,6 +22,54 @@ namespace Foam
 
 namespace
 {
+
+//- The box at whose faces the bed seen through the kernel is mirrored
+//- (bedSampling): the domain, its faces moved to the mirror walls normal
+//- to an axis (a plane with boundary mirror, a symmetryPlane) within it,
+//- as their ghosts mirror the water there (the Okushiri still lake's
+//- mirror plane x = 0 lies 0.3 m inside its mesh: its bed sampled beyond
+//- it, not mirrored, left eta 6.3e-3 d_max off along it)
+Foam::boundBox bedMirrorBox
+(
+    const Foam::boundBox& domain,
+    const Foam::sphWalls& walls,
+    const Foam::label dim
+)
+{
+    using namespace Foam;
+    boundBox box(domain);
+    forAll(walls, w)
+    {
+        const sphWall& wall = walls[w];
+        Pair<vector> plane(Zero, Zero);
+        if (wall.isMirror())
+        {
+            plane = wall.mirrorPlane();
+        }
+        else if (wall.ghostMirror() && isA<planeWall>(wall))
+        {
+            const planeWall& pw = refCast<const planeWall>(wall);
+            plane = Pair<vector>(pw.origin(), pw.normal());
+        }
+        const vector& n = plane.second();
+        for (direction k = 0; k < min(dim, label(2)); ++k)
+        {
+            if (mag(mag(n[k]) - 1) > 1e-12) continue;
+            const scalar at = plane.first()[k];
+            if (at <= domain.min()[k] || at >= domain.max()[k]) continue;
+            if (n[k] > 0)
+            {
+                box.min()[k] = max(box.min()[k], at);
+            }
+            else
+            {
+                box.max()[k] = min(box.max()[k], at);
+            }
+        }
+    }
+    return box;
+}
+
 
 //- smoothingLength and the sub-dictionary density of sphProperties
 Foam::densityControls readDensityControls
@@ -125,7 +174,11 @@ Foam::sphModel::sphModel
     bedGradient_(),
     bedElevation_(),
     periodic_(periodicBox::read(dict, bounds, dim_)),
-    bedSampling_(bed_->dict(), *kernel_, dim_, bounds, periodic_),
+    bedSampling_
+    (
+        bed_->dict(), *kernel_, dim_, bedMirrorBox(bounds, walls_, dim_),
+        periodic_
+    ),
     bedDbdh_(),
     hSlope_(),
     bedQ_(),
