@@ -27,8 +27,9 @@ namespace
 //- (bedSampling): the domain, its faces moved to the mirror walls normal
 //- to an axis (a plane with boundary mirror, a symmetryPlane) within it,
 //- as their ghosts mirror the water there (the Okushiri still lake's
-//- mirror plane x = 0 lies 0.3 m inside its mesh: its bed sampled beyond
-//- it, not mirrored, left eta 6.3e-3 d_max off along it)
+//- mirror plane x = 0 lies 0.3 m inside its mesh, where the bed is
+//- nearly flat: mirrored, its deep water's eta went from 6.36e-3 to
+//- 6.28e-3 d_max; the rest of that error is the packing at the walls)
 Foam::boundBox bedMirrorBox
 (
     const Foam::boundBox& domain,
