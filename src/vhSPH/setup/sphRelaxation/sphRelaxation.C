@@ -312,6 +312,10 @@ Foam::sphRelaxation::result Foam::sphRelaxation::relax
             nPositive = 0;
         }
         r.converged = vMax < tolerance_*cMax && aSpeed < tolerance_*cMax;
+        // (correcting once within 10 tolerances of rest instead brought
+        // the sharp step at dx 0.025 to rest in 29 s with the damping of
+        // time 100, but with that of time 60 its mismatch went up and
+        // down, 1.9e-2 after 60 s: at rest it falls every time)
         if
         (
             massesCorrected
@@ -328,7 +332,7 @@ Foam::sphRelaxation::result Foam::sphRelaxation::relax
                 // most of the correction back (the rest's depth follows the
                 // bed whatever the masses): over the sharp step (1-D, dx
                 // 0.05, the bed seen through the kernel) the mismatch fell
-                // from 1.7e-2 to 2.4e-3 in 4 rests, to 2.5e-4 in 57
+                // from 1.7e-2 to 2.4e-3 in 4 rests, to 1e-4 in 37 (37 s)
                 label k = 0;
                 while
                 (
@@ -337,7 +341,7 @@ Foam::sphRelaxation::result Foam::sphRelaxation::relax
                 )
                 {}
                 Info<< "    relaxation t = " << r.time << ": "
-                    << (r.converged ? "at rest" : "not at rest") << ", density"
+                    << (r.converged ? "at rest" : "massInterval") << ", density"
                     << " mismatch " << mismatch << ", the masses corrected ("
                     << min(k, massIterations_) << " iterations, "
                     << correctMasses(false)

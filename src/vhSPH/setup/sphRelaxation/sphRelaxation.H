@@ -36,7 +36,7 @@ Description
                                 // with the damping quenchDamping [0]
             quenchDamping 0.05; // tau [s] of the quench [0.05]
             correctMasses no;   // yes: the masses corrected at each rest
-                                // found until the rest has the regions'
+                                // until the rest has the regions'
                                 // densities where the particles see the
                                 // bed, to tolerance [no]
             massIterations 10;  // iterations of (S1) at each correction [10]
@@ -52,9 +52,10 @@ Description
     the step.  With correctMasses each rest is followed by the correction
     of massCorrection (S1) at its positions, and the relaxation goes on
     from there until the mismatch at a rest is below tolerance: over that
-    step eta came to rest 3.8e-4 d_max off (dx 0.05, tolerance 1e-4, 37 s
-    of relaxation).  The lake's total mass changes with the masses.
-    massInterval corrects also where the cloud does not come to rest (the
+    step the lake then stayed within 3.9e-4 d_max of flat over 10 s (dx
+    0.05, tolerance 1e-4, 37 s of relaxation; 6.7e-4 at dx 0.025 after 193
+    s).  The lake's total mass changes with the masses.  massInterval
+    corrects also where the cloud does not come to rest (the
     ringing shoreline of the Okushiri still lake).
 
     The weak damping (tau = time/10) lets the damped dynamics leave the
