@@ -846,6 +846,9 @@ badRun "sphSetParticlesDict: relaxation massIterations 0" sphSetParticles sphSet
 newMistake "$b1e"; setEntry "$setd" relaxation "{ time 1; correctMasses yes; massInterval -1; }"
 badRun "sphSetParticlesDict: relaxation massInterval -1" sphSetParticles sphSetParticlesDict massInterval
 
+newMistake "$b1e"; setEntry "$setd" equalMass true; setEntry "$setd" relaxation "{ time 1; correctMasses yes; }"
+badRun "sphSetParticlesDict: relaxation correctMasses yes with equalMass true" sphSetParticles sphSetParticlesDict correctMasses
+
 newMistake "$b1e"; setEntry "$setd" massFrom volume
 badRun "sphSetParticlesDict: massFrom volume (unknown)" sphSetParticles sphSetParticlesDict massFrom
 

@@ -144,6 +144,22 @@ int main(int argc, char *argv[])
         }
     );
     const latticeSettings settings(setDict, dim);
+
+    // correctMasses makes the masses differ: not with equalMass
+    if
+    (
+        settings.equalMass()
+     && setDict.found("relaxation", keyType::LITERAL)
+     && sphDict::subDict(setDict, "relaxation")
+           .getOrDefault<bool>("correctMasses", false)
+    )
+    {
+        FatalIOErrorInFunction(sphDict::subDict(setDict, "relaxation"))
+            << "correctMasses yes (relaxation) with equalMass true in "
+            << setDict.name() << ": the corrected masses differ from one"
+            << " particle to the next; keep one of the two" << nl
+            << exit(FatalIOError);
+    }
     const dictionary& regionsDict = sphDict::subDict(setDict, "regions");
     const PtrList<sphRegion> regions
     (
