@@ -44,6 +44,11 @@ do
     solve "$lake/$c" || exit 1
     solve "$lake/$c/kernel" || exit 1
 done
+# correctMasses changes the lake's mass, by little (the step: -5.8e-5 of it)
+dm=$(sed -n 's/.*the masses corrected (correctMasses): total .* (\(.*\) of it).*/\1/p' "$lake/step/kernel/log.sphSetParticles")
+/usr/bin/python3 -c "import sys; sys.exit(0 if abs(float('$dm')) < 1e-3 else 1)" 2>/dev/null \
+    && pass "step/kernel: correctMasses changed the lake's mass by $dm of it (below 1e-3)" \
+    || fail "step/kernel: correctMasses changed the lake's mass by '$dm' of it (bar 1e-3; see $lake/step/kernel/log.sphSetParticles)"
 grep -q "(converged)" "$lake/bump/log.sphSetParticles" \
     && pass "the bump's relaxation converges" || fail "the bump's relaxation does not converge"
 /usr/bin/python3 "$lake/validate.py" --dir "$lake" bump step stepSmoothed

@@ -206,6 +206,7 @@ int main(int argc, char *argv[])
         const sphRelaxation relaxation(sphDict::subDict(setDict, "relaxation"));
         sphModel& m = modelPtr.ref();
         m.cloud() = cloud;
+        const scalar massBefore = gSum(cloud.mass);
         Info<< "Relaxation of the cloud to rest" << nl;
         // the regions' densities where the relaxed particles see the bed
         const sphRelaxation::result r = relaxation.relax
@@ -225,9 +226,13 @@ int main(int argc, char *argv[])
             << nl;
         if (r.densityMismatch >= 0)
         {
+            const scalar massAfter = gSum(m.cloud().mass);
             Info<< "    largest |rho - rho0|/max rho0 of the regions' densities"
                 << " where the particles see the bed: " << r.densityMismatch
-                << nl;
+                << nl << "    the masses corrected (correctMasses): total "
+                << massBefore << " before, " << massAfter << " after ("
+                << (massAfter - massBefore)/max(massBefore, VSMALL)
+                << " of it)" << nl;
         }
         if (r.nMoved)
         {
