@@ -8,7 +8,6 @@
 #include "particleRelations.H"
 #include "sphDictionaryChecks.H"
 #include "PstreamReduceOps.H"
-#include "planeWall.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -41,17 +40,7 @@ Foam::boundBox bedMirrorBox
     boundBox box(domain);
     forAll(walls, w)
     {
-        const sphWall& wall = walls[w];
-        Pair<vector> plane(Zero, Zero);
-        if (wall.isMirror())
-        {
-            plane = wall.mirrorPlane();
-        }
-        else if (wall.ghostMirror() && isA<planeWall>(wall))
-        {
-            const planeWall& pw = refCast<const planeWall>(wall);
-            plane = Pair<vector>(pw.origin(), pw.normal());
-        }
+        const Pair<vector> plane(walls[w].mirrorPlane());
         const vector& n = plane.second();
         for (direction k = 0; k < min(dim, label(2)); ++k)
         {

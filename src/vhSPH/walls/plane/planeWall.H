@@ -98,6 +98,15 @@ public:
             return mirror_;
         }
 
+        //- With boundary mirror, its plane (zero otherwise)
+        virtual Pair<vector> mirrorPlane() const
+        {
+            return
+                mirror_
+              ? Pair<vector>(origin_, normal_)
+              : Pair<vector>(Zero, Zero);
+        }
+
         virtual void mirror
         (
             const point& x,

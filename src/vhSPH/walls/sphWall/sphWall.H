@@ -154,7 +154,8 @@ public:
             return false;
         }
 
-        //- A symmetry plane's point and unit normal into the fluid
+        //- A mirror plane's (a symmetryPlane's, a plane's with boundary
+        //- mirror) point and unit normal into the fluid; zero for others
         virtual Pair<vector> mirrorPlane() const
         {
             return Pair<vector>(Zero, Zero);
