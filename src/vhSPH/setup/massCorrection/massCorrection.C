@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "massCorrection.H"
+#include "PstreamReduceOps.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -30,10 +31,35 @@ Foam::scalar Foam::massCorrection::densityMismatch
             continue;   // a wall's boundary particle keeps its mass
         }
         const scalar r0 = rho0[cloud.id[i]];
+        if (r0 <= 0)
+        {
+            continue;   // none prescribed
+        }
         worst = max(worst, mag(cloud.density[i] - r0));
         top = max(top, r0);
     }
-    return worst/max(top, VSMALL);
+    return
+        returnReduce(worst, maxOp<scalar>())
+       /max(returnReduce(top, maxOp<scalar>()), VSMALL);
+}
+
+
+void Foam::massCorrection::correctOnce
+(
+    sphModel& model,
+    const UList<scalar>& rho0
+)
+{
+    sphCloud& c = model.cloud();
+    for (label i = 0; i < c.nLocal(); ++i)
+    {
+        const scalar r0 = c.wallOf[i] < 0 ? rho0[c.id[i]] : 0;
+        if (r0 > 0)
+        {
+            c.mass[i] *= r0/c.density[i];                               // (S1)
+        }
+    }
+    model.initialise();
 }
 
 
@@ -52,13 +78,7 @@ void Foam::massCorrection::correct
         << nl;
     for (label k = 1; k <= nIterations_; ++k)
     {
-        sphCloud& c = model.cloud();
-        for (label i = 0; i < c.nLocal(); ++i)
-        {
-            if (c.wallOf[i] >= 0) continue;
-            c.mass[i] *= rho0[c.id[i]]/c.density[i];                  // (S1)
-        }
-        model.initialise();
+        correctOnce(model, rho0);
         if (k == nIterations_ || k < 4 || k % 10 == 0)
         {
             Info<< "    iteration " << k << ": "

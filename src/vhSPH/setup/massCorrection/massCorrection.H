@@ -57,12 +57,17 @@ public:
 
         //- The largest |rho_I - rho0_I|/max rho0 of the cloud's density
         //- solution against the prescribed densities rho0 (by the cloud's
-        //- ids: site order)
+        //- ids: site order; a particle with rho0 not positive, none
+        //- prescribed, and a wall's are left out)
         static scalar densityMismatch
         (
             const sphCloud& cloud,
             const UList<scalar>& rho0
         );
+
+        //- One iteration of (S1) on the model's cloud (the particles with a
+        //- prescribed density), then its density solution again
+        static void correctOnce(sphModel& model, const UList<scalar>& rho0);
 
         //- The cloud's masses by (S1), through the model's density solution;
         //- the cloud comes back in the model's order, at rest

@@ -11,6 +11,7 @@
 #include "sphWalls.H"
 #include "particleRelations.H"
 #include "sphRunChecks.H"
+#include "massCorrection.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -174,35 +175,29 @@ Foam::sphRelaxation::result Foam::sphRelaxation::relax
 
     // correctMasses: the largest |rho_I - rho0_I|/max rho0 against the
     // prescribed densities where the particles see the bed now and, with
-    // apply, each mass corrected by (S1) of massCorrection, at these
+    // apply, each mass corrected once by (S1) of massCorrection, at these
     // positions (a particle with none prescribed, dry, keeps its mass)
     const bool massesCorrected = correctMasses_ && bool(target);
     scalarField bAt;
+    scalarField rho0
+    (
+        massesCorrected && cloud.id.size() ? max(cloud.id) + 1 : 0, Zero
+    );
     auto correctMasses = [&](const bool apply) -> scalar
     {
         const label n = cloud.nLocal();
         bAt.setSize(n);
         model.bedAtParticles(cloud, n, bAt);
-        scalar worst = 0, top = 0;
         for (label i = 0; i < n; ++i)
         {
-            if (cloud.wallOf[i] >= 0) continue;
-            const scalar r0 = target(cloud.id[i], bAt[i]);
-            if (r0 <= 0) continue;
-            worst = max(worst, mag(cloud.density[i] - r0));
-            top = max(top, r0);
-            if (apply)
-            {
-                cloud.mass[i] *= r0/cloud.density[i];                   // (S1)
-            }
+            rho0[cloud.id[i]] = target(cloud.id[i], bAt[i]);
         }
-        worst = returnReduce(worst, maxOp<scalar>());
-        top = returnReduce(top, maxOp<scalar>());
+        const scalar mismatch = massCorrection::densityMismatch(cloud, rho0);
         if (apply)
         {
-            model.initialise();
+            massCorrection::correctOnce(model, rho0);
         }
-        return worst/max(top, VSMALL);
+        return mismatch;
     };
     scalar mismatch = massesCorrected ? correctMasses(false) : 0;
     scalar lastCorrection = 0;
