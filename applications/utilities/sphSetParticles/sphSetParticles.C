@@ -145,14 +145,17 @@ int main(int argc, char *argv[])
     );
     const latticeSettings settings(setDict, dim);
 
-    // correctMasses makes the masses differ: not with equalMass
-    if
-    (
-        settings.equalMass()
-     && setDict.found("relaxation", keyType::LITERAL)
-     && sphDict::subDict(setDict, "relaxation")
-           .getOrDefault<bool>("correctMasses", false)
-    )
+    // The relaxation, if any; correctMasses makes the masses differ: not
+    // with equalMass
+    autoPtr<sphRelaxation> relaxation;
+    if (setDict.found("relaxation", keyType::LITERAL))
+    {
+        relaxation.reset
+        (
+            new sphRelaxation(sphDict::subDict(setDict, "relaxation"))
+        );
+    }
+    if (settings.equalMass() && relaxation && relaxation->correctsMasses())
     {
         FatalIOErrorInFunction(sphDict::subDict(setDict, "relaxation"))
             << "correctMasses yes (relaxation) with equalMass true in "
@@ -201,15 +204,14 @@ int main(int argc, char *argv[])
 
     // Relaxed to an equilibrium of the run's model, then the regions'
     // velocities
-    if (setDict.found("relaxation", keyType::LITERAL))
+    if (relaxation)
     {
-        const sphRelaxation relaxation(sphDict::subDict(setDict, "relaxation"));
         sphModel& m = modelPtr.ref();
         m.cloud() = cloud;
         const scalar massBefore = gSum(cloud.mass);
         Info<< "Relaxation of the cloud to rest" << nl;
         // the regions' densities where the relaxed particles see the bed
-        const sphRelaxation::result r = relaxation.relax
+        const sphRelaxation::result r = relaxation->relax
         (
             m,
             [&](const label id, const scalar b)

@@ -158,6 +158,12 @@ public:
 
     // Member Functions
 
+        //- Whether it corrects the masses (correctMasses)
+        bool correctsMasses() const
+        {
+            return correctMasses_;
+        }
+
         //- Relax the model's cloud (its positions, masses, densities as a
         //- first guess) to rest; the velocities are zero at the end
         result relax
