@@ -222,6 +222,40 @@ std::string swProps
         " bed { " + bed + " }" + extra;
 }
 
+//- The largest differences of the tables from the rule (bedSampling) at
+//- the points x for the lengths h and ell: b, db/dh, grad b, and the
+//- largest |grad b| of the rule
+struct tableErrors
+{
+    scalar b = 0, dbdh = 0, grad = 0, gradMax = 0;
+};
+
+tableErrors tablesAgainstRule
+(
+    const sphBed& bed,
+    const bedSampling& rule,
+    const bedSampling& tab,
+    const UList<point>& x,
+    const UList<scalar>& h,
+    const UList<scalar>& ell
+)
+{
+    const label n = x.size();
+    scalarList bR(n), dR(n), bT(n), dT(n);
+    List<vector> gR(n), gT(n);
+    rule.sample(bed, x, h, ell, n, bR, gR, dR);
+    tab.sample(bed, x, h, ell, n, bT, gT, dT);
+    tableErrors e;
+    forAll(x, i)
+    {
+        e.b = max(e.b, mag(bT[i] - bR[i]));
+        e.dbdh = max(e.dbdh, mag(dT[i] - dR[i]));
+        e.grad = max(e.grad, mag(gT[i] - gR[i]));
+        e.gradMax = max(e.gradMax, mag(gR[i]));
+    }
+    return e;
+}
+
 } // End anonymous namespace
 
 
@@ -605,20 +639,9 @@ TEST_CASE("a bed seen through the kernel: exact for quadratics, its tables the r
         List<point> y(n);
         scalarList hh(n, 0.12);
         forAll(y, i) y[i] = point(4.5 + rnd.sample01<scalar>(), 4.5 + rnd.sample01<scalar>(), 0);
-        scalarList bR(n), dR(n), bT(n), dT(n);
-        List<vector> gR(n), gT(n);
-        rule.sample(*bed, y, hh, hh, n, bR, gR, dR);
-        tab.sample(*bed, y, hh, hh, n, bT, gT, dT);
-        scalar bErr = 0, dErr = 0, gErr = 0, gMax = 0;
-        forAll(y, i)
-        {
-            bErr = max(bErr, mag(bT[i] - bR[i]));
-            dErr = max(dErr, mag(dT[i] - dR[i]));
-            gErr = max(gErr, mag(gT[i] - gR[i]));
-            gMax = max(gMax, mag(gR[i]));
-        }
-        WARN("hill: tables against the rule " << bErr << " m, db/dh " << dErr << ", grad " << gErr << " of " << gMax);
-        CHECK(bErr < 1e-5);
+        const tableErrors e = tablesAgainstRule(*bed, rule, tab, y, hh, hh);
+        WARN("hill: tables against the rule " << e.b << " m, db/dh " << e.dbdh << ", grad " << e.grad << " of " << e.gradMax);
+        CHECK(e.b < 1e-5);
     }
 
     // The tables against the rule over a bump: values and derivatives
@@ -627,18 +650,7 @@ TEST_CASE("a bed seen through the kernel: exact for quadratics, its tables the r
         autoPtr<sphBed> bed(sphBed::New(makeDict("bed {" + base + "}"), dim, domain));
         const bedSampling rule(makeDict(base + " samplingTables no;"), *kernel, dim, domain, noPeriodic);
         const bedSampling tab(makeDict(base), *kernel, dim, domain, noPeriodic);
-        scalarList bR(n), dR(n), bT(n), dT(n);
-        List<vector> gR(n), gT(n);
-        rule.sample(*bed, x, h, ell, n, bR, gR, dR);
-        tab.sample(*bed, x, h, ell, n, bT, gT, dT);
-        scalar bErr = 0, gErr = 0, dErr = 0, gMax = 0;
-        forAll(x, i)
-        {
-            bErr = max(bErr, mag(bT[i] - bR[i]));
-            gErr = max(gErr, mag(gT[i] - gR[i]));
-            dErr = max(dErr, mag(dT[i] - dR[i]));
-            gMax = max(gMax, mag(gR[i]));
-        }
+        const tableErrors e = tablesAgainstRule(*bed, rule, tab, x, h, ell);
         // the raster's own resolution (spacing 0.05 m, the bump's sigma
         // 0.16 m): its bicubic against the bump
         scalarList bBed(n);
@@ -655,12 +667,12 @@ TEST_CASE("a bed seen through the kernel: exact for quadratics, its tables the r
             bOwn = max(bOwn, mag(bBed[i] - e));
             gOwn = max(gOwn, mag(gBed[i] - ge));
         }
-        WARN("bump 0.3 m high: tables against the rule, max |b| " << bErr
-            << " m, |grad b| " << gErr << " (largest " << gMax << "), |db/dh| "
-            << dErr << "; the raster's bicubic against the bump: " << bOwn
-            << " m, " << gOwn);
-        CHECK(bErr < 1e-3*0.3);
-        CHECK(gErr < 0.03*gMax);
+        WARN("bump 0.3 m high: tables against the rule, max |b| " << e.b
+            << " m, |grad b| " << e.grad << " (largest " << e.gradMax
+            << "), |db/dh| " << e.dbdh << "; the raster's bicubic against the"
+            << " bump: " << bOwn << " m, " << gOwn);
+        CHECK(e.b < 1e-3*0.3);
+        CHECK(e.grad < 0.03*e.gradMax);
     }
     rmDir(dir);
 }
