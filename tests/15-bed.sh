@@ -4,7 +4,9 @@
 # bed seen through the kernel (CASE/kernel: bed.sampling kernel) (the
 # smoothed step's eta converging at order 2 with dx, the sharp step's not,
 # its kernel's with the masses corrected below 1e-3, the bump's at order 1), the 2-D hill at dx = 0.2 for
-# 5 s (max |u|/sqrt(g d), max |eta - eta0|/d against bars), Thacker's lens
+# 5 s (max |u|/sqrt(g d), max |eta - eta0|/d against bars), the 2-D steps
+# at 45 degrees to the lattice (step2D, smoothed over dx) for 5 s, its
+# kernel's below issue 14's 1e-3 and a tenth of the point bed's, Thacker's lens
 # for one period (depth L1, shoreline, centre, energy drift), massIterations
 # (the density solution reproduces the prescribed depth); the still lake
 # over the Okushiri bed (lakeAtRest/okushiri); and that the checks bite: the
@@ -14,7 +16,7 @@
 
 tut="$VHSPH_TOP/tutorials/shallowWater"
 lake="$runDir/shallowWater/lakeAtRest"
-for c in bump step stepSmoothed hill
+for c in bump step stepSmoothed hill step2D
 do
     newCase shallowWater/lakeAtRest/$c "$lake/$c"
     /usr/bin/python3 "$tut/lakeAtRest/makeBed.py" "$lake/$c" ${c%Smoothed}
@@ -25,6 +27,7 @@ setEntry "$lake/step/system/controlDict" endTime 5
 setEntry "$lake/stepSmoothed/system/controlDict" endTime 5
 setEntry "$lake/hill/system/sphSetParticlesDict" dx 0.2
 setEntry "$lake/hill/system/controlDict" endTime 5
+setEntry "$lake/step2D/system/controlDict" endTime 5
 # each also with the bed seen through the kernel (CASE/kernel, as the
 # tutorial's Allrun makes it, the masses corrected until the rest is flat:
 # relaxation.correctMasses)
@@ -38,7 +41,7 @@ kernelCase()
 }
 kernelCase "$lake/hill"
 foamDictionary -entry bed.samplingTables -add no "$lake/hill/kernel/constant/sphProperties" > /dev/null
-for c in bump step stepSmoothed hill
+for c in bump step stepSmoothed hill step2D
 do
     [ $c = hill ] || kernelCase "$lake/$c"
     solve "$lake/$c" || exit 1
@@ -51,7 +54,21 @@ dm=$(sed -n 's/.*the masses corrected (correctMasses): total .* (\(.*\) of it).*
     || fail "step/kernel: correctMasses changed the lake's mass by '$dm' of it (bar 1e-3; see $lake/step/kernel/log.sphSetParticles)"
 grep -q "(converged)" "$lake/bump/log.sphSetParticles" \
     && pass "the bump's relaxation converges" || fail "the bump's relaxation does not converge"
-/usr/bin/python3 "$lake/validate.py" --dir "$lake" bump step stepSmoothed
+/usr/bin/python3 "$lake/validate.py" --dir "$lake" bump step stepSmoothed step2D
+# The 2-D steps (step2D: smoothed over sigma = dx, at 45 degrees to the
+# lattice) seen through the kernel, the masses corrected: at rest to issue
+# 14's 1e-3 and eta below a tenth of the point bed's (10 s: 2.6e-4 and
+# 3.2e-4, against 5.4e-4 and 7.6e-3)
+/usr/bin/python3 - "$lake/validation.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+p, k = r.get("step2D", {}), r.get("step2D/kernel", {})
+nan = float("nan")
+ks, ke, pe = k.get("max_speed", nan), k.get("max_eta", nan), p.get("max_eta", nan)
+ok = ks < 1e-3 and ke < 1e-3 and ke < pe/10
+print("%s 15-bed: step2D/kernel (5 s): max speed %.3e and eta %.3e below 1e-3, eta below a tenth of the point bed's %.3e"
+      % ("PASS" if ok else "FAIL", ks, ke, pe))
+PY
 
 # A smoothed bed step is balanced to O(h^2): eta at dx 0.05 and 0.025 (2 s)
 # falls by more than 3 (1.59e-3, 4.3e-4 measured: order 1.9), where the

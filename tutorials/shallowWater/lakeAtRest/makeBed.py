@@ -2,7 +2,7 @@
 """lakeAtRest: the beds, as ESRI ASCII grids for the raster bed of
 constant/sphProperties.
 
-  makeBed.py CASE {bump|step|hill} [--spacing DX]
+  makeBed.py CASE {bump|step|hill|step2D} [--spacing DX]
 
   bump  b = max(0, 0.2 - 0.05 (x - 10)^2) on [0, 25] (the bump of the
         well-balanced tests of Goutal and Maurel 1997, and of SWASHES,
@@ -12,6 +12,10 @@ constant/sphProperties.
         sharp on the grid (the raster's spline rounds it over one spacing)
   hill  b = 0.2 exp(-((x - 5)^2 + (y - 5)^2)/(2 s^2)), s = 1 m, on the
         periodic square [0, 10]^2: a fully submerged Gaussian hill (2-D)
+  step2D  on the same periodic square, b = 0.2 on the band
+        2.5 < (x - y) mod 10 < 7.5 (2-D): two steps at 45 degrees to the
+        lattice, each smoothed by a Gaussian of sigma = 0.1 m across it (the
+        lattice's dx; the erf profile), periodic images included
 
 The grid has nodes every DX (default 0.01 m in 1-D, 0.05 m in 2-D) and
 covers the background mesh (constant/polyMesh or blockMeshDict bounds)
@@ -19,6 +23,8 @@ with two nodes to spare.
 """
 import argparse
 import os
+
+import math
 
 import numpy as np
 
@@ -38,9 +44,21 @@ def hill(x, y):
     return 0.2*np.exp(-((x - 5)**2 + (y - 5)**2)/2.0)
 
 
+STEP2D_SIGMA = 0.1
+
+
+def step2D(x, y):
+    # u = (x - y) mod 10: the distance across the steps is |du|/sqrt(2)
+    u = np.mod(x - y, 10.0)
+    s = STEP2D_SIGMA*np.sqrt(2.0)
+    phi = np.vectorize(lambda z: 0.5*(1.0 + math.erf(z/math.sqrt(2.0))))
+    return sum(0.2*(phi((u - 2.5 + 10*k)/s) - phi((u - 7.5 + 10*k)/s)) for k in (-1, 0, 1))
+
+
 BEDS = {"bump": (bump, 1, (-0.1, 25.1), (0, 0)),
         "step": (step, 1, (-0.1, 25.1), (0, 0)),
-        "hill": (hill, 2, (0, 10), (0, 10))}
+        "hill": (hill, 2, (0, 10), (0, 10)),
+        "step2D": (step2D, 2, (0, 10), (0, 10))}
 
 
 def write_esri(path, f, dim, xr, yr, d):

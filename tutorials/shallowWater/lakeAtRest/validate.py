@@ -6,8 +6,10 @@
 The cases (sub-folders of DIR, default this one; those present are
 measured): bump (1-D, b = max(0, 0.2 - 0.05 (x - 10)^2) on [0, 25]), step
 (1-D, b = 0.2 beyond x = 12.5), stepSmoothed (the step, the bed smoothed
-by a Gaussian of sigma 0.2 m: bed.smoothing) and hill (2-D, a submerged Gaussian hill,
-periodic), each with eta0 = 0.5 m and walls (mirrors) at the ends of the 1-D
+by a Gaussian of sigma 0.2 m: bed.smoothing), hill (2-D, a submerged Gaussian hill,
+periodic) and step2D (2-D, periodic, a band 0.2 m high whose two steps run at
+45 degrees to the lattice, each smoothed by a Gaussian of sigma 0.1 m = dx),
+each with eta0 = 0.5 m and walls (mirrors) at the ends of the 1-D
 lakes; CASE/lattice/, when there, is the same case started from the
 lattice, without the relaxation of sphSetParticles, and CASE/kernel/ the
 same relaxed, the bed seen through each particle's kernel (bed.sampling
@@ -41,7 +43,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import vhsphcase  # noqa: E402
 
 G = 9.81
-ETA0 = {"bump": 0.5, "step": 0.5, "stepSmoothed": 0.5, "hill": 0.5, "okushiri": 0.13535}
+ETA0 = {"bump": 0.5, "step": 0.5, "stepSmoothed": 0.5, "hill": 0.5, "step2D": 0.5, "okushiri": 0.13535}
 SHORE = 0.03
 EARLY = 5.0
 
@@ -53,6 +55,9 @@ BARS = {
     # 8.8e-5 over 10 s; at dx 0.025 4.3e-4 and 0.0125 1.1e-4 (order 2)
     "stepSmoothed": {"speed": 2e-4, "eta": 2.4e-3},
     "hill": {"speed": 1.2e-4, "eta": 1.6e-3},
+    # measured 2026-12-25: 5.4e-4, 7.6e-3 (the point bed's O(h^2) error at
+    # steps smoothed over only dx; 9.3e-3, 1.3e-2 from the lattice)
+    "step2D": {"speed": 8e-4, "eta": 1.1e-2},
     # measured at dx 0.04 (relaxed 100 s, quenched, the C1 floor minH 0.04):
     # 2.7e-2, 2.7e-2 (the bed step at x = 1.98), deep 2.3e-4 and 2.5e-2 (the
     # step), the deep water over 5 s 1.8e-4; the deep water's bars issue 14's
@@ -68,12 +73,13 @@ BARS = {
 KERNEL_BARS = {
     # measured 2026-12-25 (the tables; the hill by the rule, samplingTables
     # no): bump 8.7e-5 / 1.54e-4; step 2.2e-4 / 3.9e-4 (3.9e-4 away);
-    # stepSmoothed 3.9e-5 / 7.9e-5; hill 3.8e-5 / 2.8e-5 (none for okushiri:
-    # the Allrun makes no okushiri/kernel)
+    # stepSmoothed 3.9e-5 / 7.9e-5; hill 3.8e-5 / 2.8e-5; step2D 2.6e-4 /
+    # 3.2e-4 (none for okushiri: the Allrun makes no okushiri/kernel)
     "bump": {"speed": 1.5e-4, "eta": 3e-4},
     "step": {"speed": 4e-4, "eta": 7e-4, "etaAway": 7e-4},
     "stepSmoothed": {"speed": 6e-5, "eta": 1.2e-4},
     "hill": {"speed": 6e-5, "eta": 4.2e-5},
+    "step2D": {"speed": 4e-4, "eta": 5e-4},
 }
 
 
@@ -140,7 +146,7 @@ def main():
     ap.add_argument("--dir", default=os.path.dirname(os.path.abspath(__file__)))
     ap.add_argument("--assert", dest="check", action="store_true")
     ap.add_argument("--plots", action="store_true")
-    ap.add_argument("cases", nargs="*", default=["bump", "step", "stepSmoothed", "hill", "okushiri"])
+    ap.add_argument("cases", nargs="*", default=["bump", "step", "stepSmoothed", "hill", "step2D", "okushiri"])
     a = ap.parse_args()
 
     res, checks = {}, []
