@@ -9,9 +9,10 @@
 # kernel's below issue 14's 1e-3 and a tenth of the point bed's, Thacker's lens
 # for one period (depth L1, shoreline, centre, energy drift), massIterations
 # (the density solution reproduces the prescribed depth); the still lake
-# over the Okushiri bed (lakeAtRest/okushiri); and that the checks bite: the
-# same set-ups run over a flat bed (the bed term gone) must move and fail
-# them, and the Okushiri lake relaxed as the tutorial (10 s, no quench)
+# over the Okushiri bed (lakeAtRest/okushiri, relaxed to rest, the shoreline
+# too); and that the checks bite: the same set-ups run over a flat bed (the
+# bed term gone) must move and fail them, and the Okushiri lake relaxed as
+# the tutorial (10 s, no quench), without its floor on h, or for 100 s
 . "$(dirname "$0")/lib.sh" "$1"
 
 tut="$VHSPH_TOP/tutorials/shallowWater"
@@ -140,11 +141,13 @@ for name, bars in (("hill", (("speed", 9e-5), ("eta", 4.7e-3))),
         print("%s 15-bed: %s (dx 0.2, 5 s): max %s below %g (%.3e)" % ("PASS" if v < bar else "FAIL", name, key, bar, v))
 PY
 
-# The still lake over the Okushiri bed (lakeAtRest/okushiri, dx 0.04, 10 s):
-# the deep water (depth > 3 cm) still to 1e-3 sqrt(g d) over 5 s and 10 s,
-# the shoreline and eta against the bars of validate.py; and that the checks
-# bite: the tutorial's relaxation (10 s, no quench) must fail them, and so
-# must the case without its floor on h (minH, minHBlend; 2 s)
+# The still lake over the Okushiri bed (lakeAtRest/okushiri, dx 0.04, 10 s,
+# relaxed to rest in 235 s): all of it, the shoreline too, still to 1e-3
+# sqrt(g d) (4.2e-4), the deep water (depth > 3 cm) over 5 s and 10 s, and
+# eta against the bars of validate.py; and that the checks bite: the
+# tutorial's relaxation (10 s, no quench) must fail them, and so must the
+# case without its floor on h (minH, minHBlend) and the case relaxed 100 s
+# (2 s each)
 ok="$lake/okushiri"
 newCase shallowWater/lakeAtRest/okushiri "$ok"
 /usr/bin/python3 "$tut/okushiri/makeBed.py" "$ok" > /dev/null || fail "the Okushiri bed"
@@ -176,13 +179,22 @@ noQuench()
     foamDictionary -entry relaxation.quenchTime -remove system/sphSetParticlesDict \
         && setEntry system/sphSetParticlesDict relaxation.time 10
 }
+# (relaxed 100 s: the floor sets eta, not the relaxation)
 noFloor()
 {
     foamDictionary -entry density.minH -remove constant/sphProperties \
-        && foamDictionary -entry density.minHBlend -remove constant/sphProperties
+        && foamDictionary -entry density.minHBlend -remove constant/sphProperties \
+        && setEntry system/sphSetParticlesDict relaxation.time 100
+}
+# relaxed 100 s (the damping's tau 10 s), as until 2026-12-25: not at rest,
+# the shoreline moving at 2.7e-2 sqrt(g d) (5.5e-3 at 1 s)
+shortRelaxation()
+{
+    setEntry system/sphSetParticlesDict relaxation.time 100
 }
 lakeMustFail noQuench "with the tutorial's relaxation (10 s, no quench)" noQuench
 lakeMustFail noFloor "without the floor on h (minH, minHBlend)" noFloor
+lakeMustFail shortRelaxation "relaxed for 100 s instead of 300 s" shortRelaxation
 
 # massIterations: the masses make the density solution the prescribed depth
 m="$runDir/massIterations/bump"

@@ -60,11 +60,13 @@ BARS = {
     # is unstable: the speed grows from 4.8e-5 at 9 s to 5.3e-3 at 11 s and
     # stays at 4-8e-3 to 20 s, so the speed's bar is that level's
     "step2D": {"speed": 1.2e-2, "eta": 1.1e-2},
-    # measured at dx 0.04 (relaxed 100 s, quenched, the C1 floor minH 0.04):
-    # 2.7e-2, 2.7e-2 (the bed step at x = 1.98), deep 2.3e-4 and 2.5e-2 (the
-    # step), the deep water over 5 s 1.8e-4; the deep water's bars issue 14's
-    # 1e-3 (without the floor 3.2e-2, 9.9e-2, 3.2e-3, 2.4e-2, 4.4e-4)
-    "okushiri": {"speed": 4e-2, "eta": 4e-2, "speedInterior": 1e-3,
+    # measured 2026-12-25 at dx 0.04 (relaxed to rest in 235 s, the C1 floor
+    # minH 0.04): 4.2e-4, 2.5e-2 (the bed step at x = 1.98), deep 7.4e-6 and
+    # 2.5e-2 (the step), the deep water over 5 s 7.3e-6; the speeds' bars
+    # issue 14's 1e-3 (relaxed 100 s, as until 2026-12-25: 2.7e-2, 2.7e-2,
+    # 2.3e-4, 2.5e-2, 1.8e-4; without the floor 3.2e-2, 9.9e-2, 3.2e-3,
+    # 2.4e-2, 4.4e-4)
+    "okushiri": {"speed": 1e-3, "eta": 4e-2, "speedInterior": 1e-3,
                  "etaInterior": 3.5e-2, "speedInteriorEarly": 1e-3},
 }
 
