@@ -23,6 +23,10 @@
 #      tolerance), and sphSetParticles does not stop on a floating-point
 #      trap (FOAM_SIGFPE, on by default: a SIMD lane's division by zero
 #      that the result discards stopped this relaxation on 2026-12-25)
+#   6. Thacker's curved lens (thackerBasin/curved1D, curved2D), which runs
+#      up the paraboloid and thins: the exact discrete solution, and that its
+#      checks fail with a particle much lighter than its neighbour or with
+#      the floor on h
 # Checks 1-3 start from the unrelaxed lattice, as the tutorial did before.
 . "$(dirname "$0")/lib.sh" "$1"
 
@@ -167,5 +171,58 @@ do
 done
 [ -z "$differ" ] && pass "1-D basin with minH 0, maxH 1e6: identical at 1.003 s to the run without them" \
     || fail "minH 0, maxH 1e6 change the 1-D basin:$differ"
+
+# 6. Thacker's curved lens (thackerBasin/curved1D, curved2D; README,
+# thackerBasin): water that runs up the paraboloid and thins as it goes, no
+# floor on h.  Relaxed at rest over the set-up bed (C6), then over the basin
+# the exact discrete solution x_I = c + l(t) (x_I(0) - c): 1-D at the
+# tutorial's dx 0.01, three periods (its bars); 2-D at dx 0.04 (minDepth
+# 0.032), one period (validateCurved.py's coarse bars).  And that the
+# checks bite: the 1-D lens with its thinnest site kept (minDepth 0: a
+# particle 1/7 of its neighbour's mass, spurious velocity 3.8e-3 measured),
+# and the 2-D one with basin2D's floor on h (minH = dx, minHBlend 0.3)
+curved()
+{
+    local d="$1" dim="$2"
+    shift 2
+    newCase shallowWater/thackerBasin/curved${dim}D "$d"
+    cp "$VHSPH_TOP"/tutorials/shallowWater/thackerBasin/*.py "$d"/
+    (cd "$d" && for edit in "$@"; do $edit || exit 1; done) || { fail "set-up edits of $d"; return 1; }
+    (cd "$d" && /usr/bin/python3 thacker.py bed . --dim $dim --setup > /dev/null \
+        && runApplication blockMesh && runApplication sphSetParticles \
+        && /usr/bin/python3 thacker.py bed . --dim $dim > /dev/null \
+        && runApplication vhSPHFoam) || { fail "run in $d (see its log.*)"; return 1; }
+}
+coarse2D()
+{
+    setEntry system/sphSetParticlesDict dx 0.04 \
+        && setEntry system/sphSetParticlesDict regions.lens.minDepth 0.032 \
+        && setEntry system/controlDict endTime 1.0031
+}
+thinKept()
+{
+    foamDictionary -entry regions.lens.minDepth -remove system/sphSetParticlesDict > /dev/null
+}
+floorOnH()
+{
+    setEntry constant/sphProperties density "{ tolerance 1e-12; maxIterations 25; minH 0.04; minHBlend 0.3; }"
+}
+# mustFail DIR WHAT: its curved-lens checks fail, the spurious velocity's among them
+mustFail()
+{
+    (cd "$1" && /usr/bin/python3 validateCurved.py --case . --bars "$3" > log.validate 2>&1) \
+        && { fail "the curved-lens checks pass $2"; return; }
+    grep -q "FAIL.*spuriousVelocity" "$1/log.validate" \
+        && pass "the curved-lens checks fail $2: $(grep -c FAIL "$1/log.validate") FAIL lines, the first: $(grep FAIL "$1/log.validate" | head -1)" \
+        || fail "the curved-lens checks $2: no FAIL of the spurious velocity (see $1/log.validate)"
+}
+c1="$runDir/curved/1D"
+c2="$runDir/curved/2D"
+curved "$c1" 1 && (cd "$c1" && /usr/bin/python3 validateCurved.py --case .)
+curved "$c2" 2 coarse2D && (cd "$c2" && /usr/bin/python3 validateCurved.py --case . --bars coarse)
+curved "$runDir/curved/1D-thinKept" 1 thinKept \
+    && mustFail "$runDir/curved/1D-thinKept" "with the thinnest site kept (1-D, minDepth 0)" tutorial
+curved "$runDir/curved/2D-floor" 2 coarse2D floorOnH \
+    && mustFail "$runDir/curved/2D-floor" "with the floor on h of basin2D (2-D, dx 0.04, minH = dx, minHBlend 0.3)" coarse
 
 #------------------------------------------------------------------------------
