@@ -141,6 +141,24 @@ for name, bars in (("hill", (("speed", 9e-5), ("eta", 4.7e-3))),
         print("%s 15-bed: %s (dx 0.2, 5 s): max %s below %g (%.3e)" % ("PASS" if v < bar else "FAIL", name, key, bar, v))
 PY
 
+# A smoothed bed grid in a periodic domain is warned about (the smoothing
+# clamps the grid at its edges, it does not wrap), naming the entry; the
+# hill, unsmoothed, is not
+w="$runDir/smoothedPeriodic/hill"
+newCase shallowWater/lakeAtRest/hill "$w"
+/usr/bin/python3 "$tut/lakeAtRest/makeBed.py" "$w" hill
+foamDictionary -entry bed.smoothing -add 0.1 "$w/constant/sphProperties" > /dev/null
+foamDictionary -entry relaxation -remove "$w/system/sphSetParticlesDict" > /dev/null
+if (cd "$w" && runApplication blockMesh && runApplication sphSetParticles)
+then
+    n=$(sed -n '/FOAM Warning/,/^$/p' "$w/log.sphSetParticles" | grep -c "Entry 'smoothing' of .*sphProperties.bed.* = 0.1 in a periodic domain")
+    [ "${n:-0}" -eq 1 ] && ! grep -q "in a periodic domain" "$lake/hill/log.sphSetParticles" \
+        && pass "bed.smoothing 0.1 in the periodic hill: warned, naming sphProperties.bed and 'smoothing'; the unsmoothed hill not" \
+        || fail "bed.smoothing in a periodic domain: ${n:-0} warnings (see $w/log.sphSetParticles), or the unsmoothed hill warned"
+else
+    fail "the smoothed periodic hill's set-up (see $w/log.*)"
+fi
+
 # The still lake over the Okushiri bed (lakeAtRest/okushiri, dx 0.04, 10 s,
 # relaxed to rest in 235 s): all of it, the shoreline too, still to 1e-3
 # sqrt(g d) (4.2e-4), the deep water (depth > 3 cm) over 5 s and 10 s, and

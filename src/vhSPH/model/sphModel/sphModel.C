@@ -231,6 +231,25 @@ Foam::sphModel::sphModel
                 << exit(FatalIOError);
         }
         bed_->checkCovers(bounds);
+
+        // The smoothing of a bed grid (bedGrid::smoothed) clamps it at the
+        // grid's edges: across a periodic direction it does not wrap, so
+        // within about 4 sigma of the period's ends the bed is not the
+        // periodic one smoothed
+        const scalar sigma =
+            bed_->dict().getOrDefault<scalar>("smoothing", 0);
+        if (sigma > 0 && periodic_.any())
+        {
+            WarningInFunction
+                << "Entry 'smoothing' of " << bed_->dict().name() << " = "
+                << sigma << " in a periodic domain (periodic of "
+                << dict.name() << "): the grid is smoothed clamped at its"
+                << " edges, not wrapped, so within about 4 sigma = "
+                << 4*sigma << " of the period's ends the bed is not the"
+                << " periodic one smoothed; write the smoothed bed into the"
+                << " grid instead (tutorials/shallowWater/lakeAtRest/"
+                << "makeBed.py step2D)" << endl;
+        }
     }
 
     // Bed friction acts on water columns of a depth
