@@ -25,8 +25,7 @@
 #      that the result discards stopped this relaxation on 2026-12-25)
 #   6. Thacker's curved lens (thackerBasin/curved1D, curved2D), which runs
 #      up the paraboloid and thins: the exact discrete solution, and that its
-#      checks fail with a particle much lighter than its neighbour or with
-#      the floor on h
+#      checks fail with the default cap on h (1-D) or the floor (2-D)
 # Checks 1-3 start from the unrelaxed lattice, as the tutorial did before.
 . "$(dirname "$0")/lib.sh" "$1"
 
@@ -174,13 +173,13 @@ done
 
 # 6. Thacker's curved lens (thackerBasin/curved1D, curved2D; README,
 # thackerBasin): water that runs up the paraboloid and thins as it goes, no
-# floor on h.  Relaxed at rest over the set-up bed (C6), then over the basin
-# the exact discrete solution x_I = c + l(t) (x_I(0) - c): 1-D at the
+# bound on h.  Relaxed at rest over the set-up bed (C6), then over the
+# basin the exact discrete solution x_I = c + l(t) (x_I(0) - c): 1-D at the
 # tutorial's dx 0.01, three periods (its bars); 2-D at dx 0.04 (minDepth
 # 0.032), one period (validateCurved.py's coarse bars).  And that the
-# checks bite: the 1-D lens with its thinnest site kept (minDepth 0: a
-# particle 1/7 of its neighbour's mass, spurious velocity 3.8e-3 measured),
-# and the 2-D one with basin2D's floor on h (minH = dx, minHBlend 0.3)
+# checks bite: the 1-D lens with the default cap on h (maxHRatio 100: it
+# holds the outermost particle's h, spurious velocity 3.8e-3 measured), and
+# the 2-D one with basin2D's floor on h (minH = dx, minHBlend 0.3)
 curved()
 {
     local d="$1" dim="$2"
@@ -199,9 +198,9 @@ coarse2D()
         && setEntry system/sphSetParticlesDict regions.lens.minDepth 0.032 \
         && setEntry system/controlDict endTime 1.0031
 }
-thinKept()
+defaultCap()
 {
-    foamDictionary -entry regions.lens.minDepth -remove system/sphSetParticlesDict > /dev/null
+    setEntry constant/sphProperties density "{ tolerance 1e-12; maxIterations 25; }"
 }
 floorOnH()
 {
@@ -220,8 +219,8 @@ c1="$runDir/curved/1D"
 c2="$runDir/curved/2D"
 curved "$c1" 1 && (cd "$c1" && /usr/bin/python3 validateCurved.py --case .)
 curved "$c2" 2 coarse2D && (cd "$c2" && /usr/bin/python3 validateCurved.py --case . --bars coarse)
-curved "$runDir/curved/1D-thinKept" 1 thinKept \
-    && mustFail "$runDir/curved/1D-thinKept" "with the thinnest site kept (1-D, minDepth 0)" tutorial
+curved "$runDir/curved/1D-defaultCap" 1 defaultCap \
+    && mustFail "$runDir/curved/1D-defaultCap" "with the default cap on h (1-D, maxHRatio 100)" tutorial
 curved "$runDir/curved/2D-floor" 2 coarse2D floorOnH \
     && mustFail "$runDir/curved/2D-floor" "with the floor on h of basin2D (2-D, dx 0.04, minH = dx, minHBlend 0.3)" coarse
 

@@ -42,13 +42,13 @@ import thacker as T  # noqa: E402
 import vhsphcase  # noqa: E402
 from validate import dimensions, energies  # noqa: E402
 
-# measured 2026-12-25, three periods: 1-D (dx 0.01, 170 particles) 1.21e-5
-# m, 7.4e-5, 1.53e-4, 1.71e-2 m, 1.3e-6, 2.06e-5 (maxCo 0.3); 2-D (dx 0.02,
+# measured 2026-12-25, three periods: 1-D (dx 0.01, 172 particles) 8.3e-7
+# m, 9.3e-6, 1.33e-4, 1.14e-2 m, 3.5e-7, 1.52e-5 (maxCo 0.3); 2-D (dx 0.02,
 # 5542 particles) 9.8e-6 m, 2.36e-5, 1.41e-2, 6.04e-2 m, 5.1e-7, 1.26e-5
 # (maxCo 0.15)
 BARS = {
-    1: {"selfSimilarity": 2e-5, "spuriousVelocity": 1.1e-4, "L1": 2.3e-4, "shoreline": 2.6e-2,
-        "breathing": 3e-6, "energyDrift": 3.1e-5},
+    1: {"selfSimilarity": 1.3e-6, "spuriousVelocity": 1.4e-5, "L1": 2e-4, "shoreline": 1.7e-2,
+        "breathing": 6e-7, "energyDrift": 2.3e-5},
     2: {"selfSimilarity": 1.5e-5, "spuriousVelocity": 3.5e-5, "L1": 2.1e-2, "shoreline": 9e-2,
         "breathing": 1e-6, "energyDrift": 1.9e-5},
 }
