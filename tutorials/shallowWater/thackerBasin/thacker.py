@@ -158,6 +158,22 @@ def closed_form_ell(t):
     return np.sqrt((1 - CURVED_A*np.cos(OMEGA_C*t))/(1 - CURVED_A))      # (C5)
 
 
+def sector_shoreline_error(dx, dy, radius, sectors=72):
+    """The largest |r_max - radius| over the sectors about a centre, r_max the
+    outermost particle's distance from it in its sector, (dx, dy) the
+    particles' offsets from the centre (a 2-D lens's shoreline error)"""
+    r = np.hypot(dx, dy)
+    k = ((np.arctan2(dy, dx) + np.pi)/(2*np.pi)*sectors).astype(int) % sectors
+    outer = np.full(sectors, -np.inf)
+    np.maximum.at(outer, k, r)
+    return np.abs(outer[np.isfinite(outer)] - radius).max()
+
+
+def centre_row(positions):
+    """The particles of a 2-D lens next to y = L/2, for its profiles"""
+    return np.abs(positions[:, 1] - 0.5*L) < 0.011
+
+
 def write_bed(case, d=0.005, lo=-0.2, hi=4.2, dim=1, setup=False):
     n = int(round((hi - lo)/d)) + 1
     x = lo + d*np.arange(n)

@@ -89,11 +89,7 @@ def main():
             h = T.depth(x, t, y)
             # the outermost particle of each of 72 sectors about the exact
             # centre against the exact radius a
-            rr = np.hypot(x - 0.5*T.L - T.shift(t), y - 0.5*T.L)
-            k = ((np.arctan2(y - 0.5*T.L, x - 0.5*T.L - T.shift(t)) + np.pi)/(2*np.pi)*72).astype(int) % 72
-            outer = np.full(72, -np.inf)
-            np.maximum.at(outer, k, rr)
-            shore = np.abs(outer[np.isfinite(outer)] - T.A).max()
+            shore = T.sector_shoreline_error(x - 0.5*T.L - T.shift(t), y - 0.5*T.L, T.A)
         r["times"].append(t)
         r["L1"].append(float((V*np.abs(d["depth"] - h)).sum()/(V*h).sum()))
         r["shoreline"].append(float(shore))
@@ -136,7 +132,7 @@ def main():
             d = c.cloud(tn, ["depth"])
             x = d["positions"][:, 0]
             if dim == 2:
-                row = np.abs(d["positions"][:, 1] - 0.5*T.L) < 0.011    # the rows next to y = L/2
+                row = T.centre_row(d["positions"])
                 x = x[row]
                 d = {"depth": d["depth"][row]}
             l, = ax[0].plot(x, T.bed(x) + d["depth"], ".", ms=2, label="t = %.2f s" % t)

@@ -94,10 +94,7 @@ def main():
             shore = max(abs(x.min() + lens.shoreline(t)), abs(x.max() - lens.shoreline(t)))
             outer = max(-x.min(), x.max())
         else:
-            k = ((np.arctan2(x[:, 1], x[:, 0]) + np.pi)/(2*np.pi)*72).astype(int) % 72
-            sector = np.full(72, -np.inf)
-            np.maximum.at(sector, k, rad)
-            shore = np.abs(sector[np.isfinite(sector)] - lens.shoreline(t)).max()
+            shore = T.sector_shoreline_error(x[:, 0], x[:, 1], lens.shoreline(t))
             outer = rad.max()
         r["times"].append(t)
         r["selfSimilarity"].append(float(np.sqrt(((x - ell*x0)**2).sum(axis=1)).max()))
@@ -139,7 +136,7 @@ def main():
             d = c.cloud(tn, ["depth"])
             x = d["positions"][:, 0] - 0.5*T.L
             if dim == 2:
-                row = np.abs(d["positions"][:, 1] - 0.5*T.L) < 0.011    # the particles next to y = L/2
+                row = T.centre_row(d["positions"])
                 x = x[row]
                 d = {"depth": d["depth"][row]}
             l, = ax[0].plot(x, T.bed(x + 0.5*T.L) + d["depth"], ".", ms=2, label="t = %.3f s" % t)
