@@ -15,8 +15,9 @@ period, three periods):
   - depth L1 against the continuum's (C1): int |d - h| / int h over the
     particles (V_I = m_I/rho_I)
   - shoreline: the outermost particles against RC l(t) (C4), in m (in 2-D
-    the largest |r_max - RC l| over 72 sectors about c); the sites thinner
-    than minDepth left dry at the set-up put it inside by about a spacing
+    the largest |r_max - RC l| over 72 sectors about c); the outermost
+    particle sits inside the exact shoreline, by about a spacing in 2-D where
+    curved2D leaves the sites thinner than minDepth dry
   - breathing: the outermost particle's largest over smallest distance
     from c in the last period against l's, max l/min l (amplitude gained or
     lost, relative)
