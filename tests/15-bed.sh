@@ -272,3 +272,86 @@ then
 else
     pass "the Thacker checks fail without the bed term ($(grep -c FAIL "$tf/log.validate") FAIL lines)"
 fi
+
+# massMinDepth: the masses corrected only where the prescribed depth is at
+# least it. The 1-D lake at rest in the parabolic basin (thackerBasin
+# curved1D's set-up bed, two shorelines, bed seen through the kernel, 20 s
+# of relaxation, run 5 s): with massMinDepth 0.3 (of 0.68 m) the relaxation
+# comes to rest (in 1.7 s, measured) and eta deeper than 0.3 m stays flat to
+# 1e-5 d_max (2.6e-6); the particles shallower keep the lattice's masses bit
+# for bit; and the check bites: correcting every mass (no massMinDepth) the
+# relaxation is not at rest in 20 s and the deep eta fails the bar, as it
+# does with the lattice's masses (3.7e-5); massMinDepth without
+# correctMasses is warned about, naming the entry
+p="$runDir/massMinDepth"
+export OMP_NUM_THREADS=1    # 172 particles: threads cost more than they give
+parabolicLake()
+{
+    local d="$p/$1"; shift
+    newCase shallowWater/thackerBasin/curved1D "$d"
+    cp "$tut/thackerBasin/thacker.py" "$d/"
+    foamDictionary -entry bed.sampling -add kernel "$d/constant/sphProperties" > /dev/null
+    setEntry "$d/system/controlDict" endTime 5
+    setEntry "$d/system/controlDict" writeInterval 1
+    local e
+    for e in "$@"
+    do
+        foamDictionary -entry "relaxation.${e%%=*}" -add "${e#*=}" "$d/system/sphSetParticlesDict" > /dev/null
+    done
+    (cd "$d" && /usr/bin/python3 thacker.py bed . --dim 1 --setup > /dev/null) \
+        || { fail "massMinDepth: the set-up bed of $d"; return 1; }
+    solve "$d"
+}
+parabolicLake lattice massMinDepth=0.3 || exit 1     # (warned and ignored)
+parabolicLake deep correctMasses=yes massMinDepth=0.3 || exit 1
+parabolicLake all correctMasses=yes || exit 1
+/usr/bin/python3 - "$p" "$tut/scripts" <<'PY'
+import sys, numpy as np
+sys.path.insert(0, sys.argv[2])
+import vhsphcase
+def report(ok, what):
+    print("%s 15-bed: massMinDepth: %s" % ("PASS" if ok else "FAIL", what))
+def load(name):
+    c = vhsphcase.Case(sys.argv[1] + "/" + name)
+    out = []
+    for t in c.times()[1:]:
+        d = c.cloud(t, ["mass", "eta", "depth", "origId"])
+        o = np.argsort(d["origId"])
+        out.append({k: v[o] for k, v in d.items()})
+    return out
+def deepEta(states, dmin):
+    worst = 0
+    for d in states:
+        dmax = d["depth"].max()
+        # the prescribed depth, eta0 - b_I = depth - eta (eta0 = 0)
+        deep = d["depth"] - d["eta"] >= dmin
+        worst = max(worst, np.abs(d["eta"][deep]).max()/dmax)
+    return worst
+lat, deep, every = load("lattice"), load("deep"), load("all")
+for name, states, expect in (("massMinDepth 0.3", deep, True),
+                             ("every mass corrected", every, False),
+                             ("the lattice's masses", lat, False)):
+    e = deepEta(states, 0.3)
+    report((e < 1e-5) == expect, "%s: eta deeper than 0.3 m %.2e d_max over 5 s (bar 1e-5: %s)"
+           % (name, e, "must pass" if expect else "must fail"))
+d1, l1 = deep[0], lat[0]
+pres = d1["depth"] - d1["eta"]
+same = d1["mass"] == l1["mass"]
+nS, nD = int((pres < 0.28).sum()), int((pres > 0.32).sum())
+report(nS > 0 and bool(same[pres < 0.28].all()),
+       "the %d particles shallower than 0.28 m keep the lattice's masses bit for bit" % nS)
+report(nD > 0 and bool((~same[pres > 0.32]).all()),
+       "the %d deeper than 0.32 m are corrected" % nD)
+PY
+grep -q "(converged)" "$p/deep/log.sphSetParticles" \
+    && pass "massMinDepth: massMinDepth 0.3 comes to rest ($(sed -n 's/.*after \([^ ]*\) s (.*/\1/p' "$p/deep/log.sphSetParticles") s)" \
+    || fail "massMinDepth: massMinDepth 0.3 does not come to rest in 20 s (see $p/deep/log.sphSetParticles)"
+grep -q "(converged)" "$p/all/log.sphSetParticles" \
+    && fail "massMinDepth: every mass corrected comes to rest in 20 s (the check would not bite)" \
+    || pass "massMinDepth: every mass corrected is not at rest in 20 s"
+grep -q "particles in water shallower than massMinDepth 0.3 kept theirs" "$p/deep/log.sphSetParticles" \
+    && pass "massMinDepth: the log says how many particles kept their masses" \
+    || fail "massMinDepth: no count of the particles kept in $p/deep/log.sphSetParticles"
+sed -n '/FOAM Warning/,/^$/p' "$p/lattice/log.sphSetParticles" | grep -q "massMinDepth in .*sphSetParticlesDict.* is used only with correctMasses yes" \
+    && pass "massMinDepth: without correctMasses it is warned about" \
+    || fail "massMinDepth: without correctMasses no warning naming it in $p/lattice/log.sphSetParticles"

@@ -846,6 +846,12 @@ badRun "sphSetParticlesDict: relaxation massIterations 0" sphSetParticles sphSet
 newMistake "$b1e"; setEntry "$setd" relaxation "{ time 1; correctMasses yes; massInterval -1; }"
 badRun "sphSetParticlesDict: relaxation massInterval -1" sphSetParticles sphSetParticlesDict massInterval
 
+newMistake "$b1e"; setEntry "$setd" relaxation "{ time 1; correctMasses yes; massMinDepth -0.1; }"
+badRun "sphSetParticlesDict: relaxation massMinDepth -0.1" sphSetParticles sphSetParticlesDict massMinDepth
+
+newMistake "$b1e"; setEntry "$setd" relaxation "{ time 1; correctMasses yes; massUntil 2; }"
+badRun "sphSetParticlesDict: relaxation massUntil 2 beyond its time 1" sphSetParticles sphSetParticlesDict massUntil
+
 newMistake "$b1e"; setEntry "$setd" equalMass true; setEntry "$setd" relaxation "{ time 1; correctMasses yes; }"
 badRun "sphSetParticlesDict: relaxation correctMasses yes with equalMass true" sphSetParticles sphSetParticlesDict correctMasses
 

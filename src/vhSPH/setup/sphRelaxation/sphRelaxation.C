@@ -36,6 +36,11 @@ Foam::sphRelaxation::sphRelaxation(const dictionary& dict)
         sphDict::getLabelInRangeOrDefault(dict, "massIterations", 10, 1, 1000)
     ),
     massInterval_(sphDict::getPositiveOrDefault(dict, "massInterval", GREAT)),
+    massMinDepth_(sphDict::getNonNegativeOrDefault(dict, "massMinDepth", 0)),
+    massUntil_
+    (
+        sphDict::getInRangeOrDefault(dict, "massUntil", time_, 0, time_)
+    ),
     dictName_(dict.name())
 {
     sphDict::checkKeywords
@@ -44,9 +49,25 @@ Foam::sphRelaxation::sphRelaxation(const dictionary& dict)
         {
             "time", "tolerance", "damping", "maxCo", "jitter",
             "quenchTime", "quenchDamping", "correctMasses", "massIterations",
-            "massInterval"
+            "massInterval", "massMinDepth", "massUntil"
         }
     );
+    if (!correctMasses_)
+    {
+        for
+        (
+            const word& key
+          : {"massIterations", "massInterval", "massMinDepth", "massUntil"}
+        )
+        {
+            if (dict.found(key, keyType::LITERAL))
+            {
+                WarningInFunction
+                    << key << " in " << dictName_ << " is used only with"
+                    << " correctMasses yes (it is no): ignored" << endl;
+            }
+        }
+    }
 }
 
 
@@ -179,6 +200,7 @@ Foam::sphRelaxation::result Foam::sphRelaxation::relax
     // positions (a particle with none prescribed, dry, keeps its mass)
     const bool massesCorrected = correctMasses_ && bool(target);
     scalarField bAt;
+    label nUncorrected = 0;     // shallower than massMinDepth
     scalarField rho0
     (
         massesCorrected && cloud.id.size() ? max(cloud.id) + 1 : 0, Zero
@@ -191,6 +213,25 @@ Foam::sphRelaxation::result Foam::sphRelaxation::relax
         for (label i = 0; i < n; ++i)
         {
             rho0[cloud.id[i]] = target(cloud.id[i], bAt[i]);
+        }
+        if (massMinDepth_ > 0)
+        {
+            // water shallower than massMinDepth is not corrected, nor
+            // measured: next to the shoreline a particle's depth is the
+            // kernel's truncated sum, which no mass brings to the
+            // prescribed depth without moving the shoreline
+            const scalar rhoMin =
+                massMinDepth_*model.eos().referenceDensity();
+            nUncorrected = 0;
+            for (label i = 0; i < n; ++i)
+            {
+                if (rho0[cloud.id[i]] < rhoMin)
+                {
+                    rho0[cloud.id[i]] = 0;
+                    ++nUncorrected;
+                }
+            }
+            reduce(nUncorrected, sumOp<label>());
         }
         const scalar mismatch = massCorrection::densityMismatch(cloud, rho0);
         if (apply)
@@ -314,6 +355,7 @@ Foam::sphRelaxation::result Foam::sphRelaxation::relax
         if
         (
             massesCorrected
+         && r.time < massUntil_
          && (r.converged || r.time - lastCorrection >= massInterval_)
         )
         {
@@ -339,8 +381,14 @@ Foam::sphRelaxation::result Foam::sphRelaxation::relax
                     << (r.converged ? "at rest" : "massInterval") << ", density"
                     << " mismatch " << mismatch << ", the masses corrected ("
                     << min(k, massIterations_) << " iterations, "
-                    << correctMasses(false)
-                    << ")" << endl;
+                    << correctMasses(false) << ")";
+                if (massMinDepth_ > 0)
+                {
+                    Info<< "; " << nUncorrected << " particles in water"
+                        << " shallower than massMinDepth " << massMinDepth_
+                        << " kept theirs";
+                }
+                Info<< endl;
                 cloud.velocity = Zero;
                 alpha = alphaStart;
                 dtScale = 1;

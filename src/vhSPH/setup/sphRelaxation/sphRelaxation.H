@@ -42,6 +42,12 @@ Description
             massIterations 10;  // iterations of (S1) at each correction [10]
             massInterval 10;    // [s] also correct every this many seconds
                                 // of relaxation, at rest or not [never]
+            massMinDepth 0.03;  // [m] correct (and measure) only where
+                                // the prescribed depth is at least this:
+                                // away from the shoreline [0]
+            massUntil   450;    // [s] no correction after this much
+                                // relaxation: the rest then found with
+                                // the masses as they are [time]
         }
     \endverbatim
 
@@ -57,6 +63,23 @@ Description
     s).  The lake's total mass changes with the masses.  massInterval
     corrects also where the cloud does not come to rest (the
     ringing shoreline of the Okushiri still lake).
+
+    massMinDepth.  Next to a shoreline a particle's depth is its kernel's
+    truncated sum (the dry side holds no particles), and its correction
+    moves the shoreline, whose rest then takes it back: the mismatch falls
+    slowly or not at all, and it holds the deep water's correction back.
+    With massMinDepth only the particles whose prescribed depth is at least
+    that are corrected and measured; the shallower keep their masses (the
+    log says how many).  Measured on the 1-D lake at rest in Thacker's
+    parabolic basin (0.68 m deep, dx 0.01, the bed seen through the kernel,
+    tests/15-bed, tolerance 1e-6): correcting every mass it is not at rest
+    in 60 s, and level to 3.2e-5 d_max, shores included; with massMinDepth
+    0.3 m at rest in 1.9 s, the water deeper than 0.3 m level to 2.5e-6,
+    the shallower (their lattice masses) to 6.2e-3.  In 1-D the shores can
+    be corrected; over the Okushiri bed (2-D) the lake whose every mass was
+    corrected came to no rest again after the first correction.  massUntil stops the correction
+    after that much relaxation, so that the rest found last is the masses'
+    own (with massInterval a correction may come just before the end).
 
     The weak damping (tau = time/10) lets the damped dynamics leave the
     lattice's saddle and cross the cloud, but over a bed with a shoreline
@@ -123,6 +146,14 @@ class sphRelaxation
         //- Relaxation time between two corrections of the masses (also at
         //- rest)
         const scalar massInterval_;
+
+        //- Correct only the masses of particles whose prescribed depth is
+        //- at least this (0: every particle's)
+        const scalar massMinDepth_;
+
+        //- Relaxation time after which the masses are kept (the rest
+        //- found then with them)
+        const scalar massUntil_;
 
         //- The dictionary's name (file and entry), for the messages
         const fileName dictName_;
