@@ -78,12 +78,20 @@ KERNEL_BARS = {
     # measured 2026-12-25 (the tables; the hill by the rule, samplingTables
     # no): bump 8.7e-5 / 1.54e-4; step 2.2e-4 / 3.9e-4 (3.9e-4 away);
     # stepSmoothed 3.9e-5 / 7.9e-5; hill 3.8e-5 / 2.8e-5; step2D 2.6e-4 /
-    # 3.2e-4 (none for okushiri: the Allrun makes no okushiri/kernel)
+    # 3.2e-4
     "bump": {"speed": 1.5e-4, "eta": 3e-4},
     "step": {"speed": 4e-4, "eta": 7e-4, "etaAway": 7e-4},
     "stepSmoothed": {"speed": 6e-5, "eta": 1.2e-4},
     "hill": {"speed": 6e-5, "eta": 4.2e-5},
     "step2D": {"speed": 4e-4, "eta": 5e-4},
+    # okushiri/kernel (the masses corrected in water at least 3 cm deep,
+    # massMinDepth 0.03, every 2 s of the first 400 s; minDepth 5 mm; at
+    # rest in 523 s), measured 2026-12-25: 2.0e-4 / 2.2e-2 (the shores,
+    # their masses kept), deeper than 3 cm 5.1e-6 / 1.5e-3 (a particle
+    # 3.00 cm deep, not corrected; 7.9e-4 the largest of the corrected),
+    # over the first 5 s 4.3e-6
+    "okushiri": {"speed": 1e-3, "eta": 3e-2, "speedInterior": 1e-4,
+                 "etaInterior": 2e-3, "speedInteriorEarly": 1e-4},
 }
 
 
