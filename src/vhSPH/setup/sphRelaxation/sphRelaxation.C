@@ -225,7 +225,8 @@ Foam::sphRelaxation::result Foam::sphRelaxation::relax
             nUncorrected = 0;
             for (label i = 0; i < n; ++i)
             {
-                if (rho0[cloud.id[i]] < rhoMin)
+                const scalar r0 = rho0[cloud.id[i]];
+                if (r0 > 0 && r0 < rhoMin)
                 {
                     rho0[cloud.id[i]] = 0;
                     ++nUncorrected;

@@ -77,9 +77,12 @@ Description
     0.3 m at rest in 1.9 s, the water deeper than 0.3 m level to 2.5e-6,
     the shallower (their lattice masses) to 6.2e-3.  In 1-D the shores can
     be corrected; over the Okushiri bed (2-D) the lake whose every mass was
-    corrected came to no rest again after the first correction.  massUntil stops the correction
-    after that much relaxation, so that the rest found last is the masses'
-    own (with massInterval a correction may come just before the end).
+    corrected came to no rest again after the first correction, and with
+    massMinDepth 0.03 (lakeAtRest/okushiri/kernel) it comes to rest with
+    its deep water level to 1.5e-3 d_max, the shores' 2.2e-2 left.
+    massUntil stops the correction after that much relaxation, so that the
+    rest found last is the masses' own (with massInterval a correction may
+    come just before the end).
 
     The weak damping (tau = time/10) lets the damped dynamics leave the
     lattice's saddle and cross the cloud, but over a bed with a shoreline
