@@ -10,7 +10,8 @@
 # for one period (depth L1, shoreline, centre, energy drift), massIterations
 # (the density solution reproduces the prescribed depth); the still lake
 # over the Okushiri bed (lakeAtRest/okushiri, relaxed to rest, the shoreline
-# too); and that the checks bite: the same set-ups run over a flat bed (the
+# too); massMinDepth on the 1-D lake at rest in the parabolic basin; and
+# that the checks bite: the same set-ups run over a flat bed (the
 # bed term gone) must move and fail them, and the Okushiri lake relaxed as
 # the tutorial (10 s, no quench), without its floor on h, or for 100 s
 . "$(dirname "$0")/lib.sh" "$1"
