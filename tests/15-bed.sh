@@ -278,8 +278,8 @@ fi
 # least it. The 1-D lake at rest in the parabolic basin (thackerBasin
 # curved1D's set-up bed, two shorelines, bed seen through the kernel, 20 s
 # of relaxation, run 5 s): with massMinDepth 0.3 (of 0.68 m) the relaxation
-# comes to rest (in 1.7 s, measured) and eta deeper than 0.3 m stays flat to
-# 1e-5 d_max (2.6e-6); the particles shallower keep the lattice's masses bit
+# comes to rest (in 1.9 s, measured) and eta deeper than 0.3 m stays flat to
+# 1e-5 d_max (2.5e-6); the particles shallower keep the lattice's masses bit
 # for bit; and the check bites: correcting every mass (no massMinDepth) the
 # relaxation is not at rest in 20 s and the deep eta fails the bar, as it
 # does with the lattice's masses (3.7e-5); massMinDepth without
