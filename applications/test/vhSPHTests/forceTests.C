@@ -8,7 +8,7 @@ Description
     (eq. 41 with the wall force 42) against central differences of
     pi_int = sum m pi(rho) with converged densities, on perturbed lattices
     in 1-D and 2-D, variable and constant h, with and without a wall, and
-    with periodic sides, and with the C1 floor on h (minHBlend) where
+    with periodic sides, past a wall's convex corner, and with the C1 floor on h (minHBlend) where
     particles are below, within and above its blend.  And: neighbour lists against brute force, and the
     constant-h density against the plain SPH sum.
 
@@ -158,6 +158,21 @@ TEST_CASE("forces are the exact gradient of the internal energy", "[forces]")
                 const scalar err =
                     forceEnergyMismatch(tm, labelList({0, 4, 5, 6, 15, 59}), 1e-4*dx);
                 WARN("2-D " << kernel << " " << hMode << " polyline: max |FD - T|/max|T| = " << err);
+            }
+            SECTION("2-D polyline ridge (a convex corner), " + kernel + " " + hMode)
+            {
+                // a ridge under the cloud: the vertex alone nearest above
+                // its crest, a side alone beside it
+                testModel tm
+                (
+                    props(2, kernel, hMode),
+                    "floor { type polyline; points ((-0.5 -0.03 0) (0.5 0.05 0) (1.5 -0.03 0)); fluid left; }",
+                    vector(0, 0, -9.81)
+                );
+                fillLattice(tm.cloud(), 2, labelVector(10, 6, 1), dx, 1000, 0.1, 1234, point(0, 0.04, 0));
+                const scalar err =
+                    forceEnergyMismatch(tm, labelList({3, 4, 5, 6, 14, 15}), 1e-4*dx);
+                WARN("2-D " << kernel << " " << hMode << " polyline ridge: max |FD - T|/max|T| = " << err);
             }
             SECTION("2-D circle wall, " + kernel + " " + hMode)
             {

@@ -7,7 +7,9 @@ Description
     Wall correction gamma(eps): end values, gamma' against finite
     differences, the table against its reference, and the exact gamma
     against an independent brute-force integral of W over the half-line,
-    half-plane and half-space (in polar/spherical coordinates).
+    half-plane and half-space (in polar/spherical coordinates).  And the
+    Gamma of polygon and polyline walls along paths past their corners,
+    and the contact barrier's stable step for a particle closing on a wall.
 
 \*---------------------------------------------------------------------------*/
 
@@ -16,6 +18,8 @@ Description
 #include "wallCorrection.H"
 #include "gaussLegendre.H"
 #include "mathematicalConstants.H"
+#include "sphWall.H"
+#include "contactBarrier.H"
 
 using namespace Foam;
 using namespace vhSPHTest;
@@ -303,6 +307,186 @@ TEST_CASE("wall correction input errors are fatal", "[wallCorrection][input]")
         wallCorrection::New(makeDict("wallCorrection exactly;"), *k2),
         Foam::error
     );
+}
+
+
+namespace
+{
+
+//- Gamma = 1 - sum (1 - gamma(y/h)) of one point's contacts with a wall,
+//- as the density solve combines them (wallContacts::gamma); and the
+//- distance of the nearest
+scalar wallGamma
+(
+    const sphWall& wall,
+    const wallCorrection& wc,
+    const point& p,
+    const scalar h,
+    scalar& nearest
+)
+{
+    DynamicList<sphWall::contact> found;
+    wall.contacts(vectorField(1, p), scalarField(1, 2*h), found);
+    scalar Gamma = 1;
+    nearest = GREAT;
+    for (const sphWall::contact& c : found)
+    {
+        Gamma -= 1 - wc.gamma(c.distance/h);
+        nearest = min(nearest, c.distance);
+    }
+    return Gamma;
+}
+
+} // End anonymous namespace
+
+
+TEST_CASE("polygon and polyline walls: Gamma past a corner is continuous, and at a convex corner never below the nearest side's", "[wallCorrection][walls]")
+{
+    // A particle (h 0.1) moving at a small distance d past each corner of
+    // a unit square, out of the corner's region (the vertex nearest) into
+    // a side's.  Fluid outside, the corners are convex: the solid near the
+    // particle lies behind the nearest side alone, so Gamma is at least
+    // gamma(d/h) there (the vertex also counted as a side's end took the
+    // solid twice: Gamma 2 gamma - 1, 0.06 at d = h/20, falling by the
+    // vertex's share where the particle crossed into the side's region).
+    // Fluid inside, the corners are concave: both sides count, as before.
+    const scalar h = 0.1;
+    autoPtr<sphKernel> k = sphKernel::New("wendlandC2", 2);
+    autoPtr<wallCorrection> wc =
+        wallCorrection::New(makeDict("wallCorrection exact;"), *k);
+    const std::string square = "points ((0 0 0) (1 0 0) (1 1 0) (0 1 0));";
+    const std::string bent = "points ((-1 0 0) (1 0 0) (1 -1 0));";  // turns away from the fluid above
+
+    struct shape { std::string dict; bool convex; };
+    for
+    (
+        const shape& s :
+        {
+            shape{"type polygon; " + square + " fluid outside;", true},
+            shape{"type polygon; points ((0 0 0) (0 1 0) (1 1 0) (1 0 0)); fluid outside;", true},
+            shape{"type polyline; " + bent + " fluid left;", true},
+            shape{"type polygon; " + square + " fluid inside;", false}
+        }
+    )
+    {
+        autoPtr<sphWall> wall =
+            sphWall::New("wall", makeDict(s.dict), 2, nullptr);
+        // the corners of the square (the polyline's bend is at (1 0))
+        for (const point& corner : {point(1, 0, 0), point(1, 1, 0), point(0, 1, 0), point(0, 0, 0)})
+        {
+            for (const scalar d : {0.005, 0.02, 0.08})
+            {
+                // out of the corner: along the side x = corner.x(), offset d
+                // to the fluid's side, from 0.1 past the corner to 0.1 along
+                // the side; inside, along the side from the corner inwards
+                const scalar sx = corner.x() > 0.5 ? 1 : -1;
+                const scalar sy = corner.y() > 0.5 ? 1 : -1;
+                const scalar off = s.convex ? d : -d;
+                scalar prev = -1, worstJump = 0, worstBelow = 0;
+                for (label j = 0; j <= 2000; ++j)
+                {
+                    const scalar t = -0.1 + 0.2*j/2000;     // along the side
+                    const point p
+                    (
+                        corner.x() + sx*off,
+                        s.convex ? corner.y() - sy*t : corner.y() - sy*(d + 0.1 + t),
+                        0
+                    );
+                    scalar nearest;
+                    const scalar G = wallGamma(wall(), wc(), p, h, nearest);
+                    if (prev >= 0) worstJump = max(worstJump, mag(G - prev));
+                    if (s.convex && nearest < GREAT)
+                    {
+                        worstBelow = max(worstBelow, wc->gamma(nearest/h) - G);
+                    }
+                    prev = G;
+                }
+                INFO(s.dict << " corner (" << corner.x() << " " << corner.y() << ") d " << d);
+                // a step of 1e-4 = h/1000: |dGamma| <= max gamma' dy/h ~ 1e-3
+                CHECK(worstJump < 2e-3);
+                CHECK(worstBelow < 1e-12);
+            }
+            if (s.dict.find("polyline") != std::string::npos) break;
+        }
+    }
+
+    // Concave: near a corner inside the square both sides count in full
+    autoPtr<sphWall> inside =
+        sphWall::New("wall", makeDict("type polygon; " + square + " fluid inside;"), 2, nullptr);
+    scalar nearest;
+    const scalar G = wallGamma(inside(), wc(), point(0.03, 0.05, 0), h, nearest);
+    CHECK(mag(G - (1 - (1 - wc->gamma(0.3)) - (1 - wc->gamma(0.5)))) < 1e-14);
+}
+
+
+TEST_CASE("the contact barrier's step is stable at the depth it reaches, and the largest such", "[walls][barrier]")
+{
+    // One shallow-water particle (2-D, depth 4 cm against the reference
+    // 1 m: the barrier's reach is a fifth of its h) at distance y0 from a
+    // wall, closing on it at speed v.  The step dt = maxCo T must be
+    // stable where it takes the particle, dt <= maxCo/omega(y0 - v dt);
+    // and it must be the largest such (up to the particle's CFL step):
+    // bounded at the depth of a whole CFL move instead, the step collapsed
+    // for a particle a little more than that move from the barrier (to
+    // 5e-7 s against 8e-3 in a flood over a DEM, and the run stopped)
+    const label dim = 2;
+    const scalar hRatio = 1.3, rhoW = 1000, g = 9.81, maxCo = 0.3;
+    const scalar rho = 40, dx = 0.04;
+    const scalar cRef = std::sqrt(g*rhoW/rhoW);
+    const contactBarrier barrier(makeDict("wallBarrier 0.25;"), true, rhoW, cRef, dim);
+
+    sphCloud cloud;
+    cloud.setSize(1);
+    cloud.setHConstantPerMass(sqr(hRatio));
+    cloud.mass[0] = rho*sqr(dx);
+    cloud.density[0] = rho;
+    cloud.smoothingLength[0] = hRatio*dx;
+    cloud.soundSpeed[0] = std::sqrt(g*rho/rhoW);
+
+    // the barrier's reach and stiffness, from its definition
+    const scalar r0 = 0.25*std::sqrt(sqr(hRatio)*cloud.mass[0]/rhoW);
+    const scalar K = sqr(cRef);
+    auto stable = [&](const scalar y)
+    {
+        const scalar yc = max(y, 0.01*r0);
+        if (yc >= r0) return GREAT;
+        const scalar s = r0/yc - 1;
+        return maxCo/std::sqrt(K*(2*r0*r0/pow4(yc) + 4*s*r0/pow3(yc)));
+    };
+
+    label nBinding = 0;
+    for (const scalar v : {0.05, 0.2, 1.0})
+    {
+        cloud.velocity[0] = vector(0, -v, 0);
+        const scalar dtParticle =
+            maxCo*cloud.smoothingLength[0]/(cloud.soundSpeed[0] + v);
+        for (label j = 1; j <= 400; ++j)
+        {
+            const scalar y0 = (r0 + 1.5*v*dtParticle)*j/400;
+            wallContacts contacts;
+            contacts.clear(1);
+            contacts.distance.append(y0);
+            contacts.normal.append(vector(0, 1, 0));
+            contacts.wall.append(0);
+            contacts.barrierOnly.append(0);
+            contacts.offsets[1] = 1;
+
+            // (the particle's CFL step bounds the step in any case)
+            const scalar dt =
+                min(maxCo*barrier.timeScale(cloud, contacts, maxCo), dtParticle);
+            INFO("v " << v << " y0/r0 " << y0/r0 << " dt " << dt << " CFL step " << dtParticle);
+            // stable where it goes
+            CHECK(dt <= stable(y0 - v*dt)*(1 + 1e-9));
+            // the largest: a step 1% longer is not, unless the CFL step
+            // bounds it
+            if (dt < dtParticle*(1 - 1e-12))
+            {
+                ++nBinding;
+                CHECK(1.01*dt > stable(y0 - v*1.01*dt));
+            }
+        }
+    }
+    CHECK(nBinding > 100);
 }
 
 

@@ -531,6 +531,7 @@ Foam::wordList Foam::sphRunChecks::nonFiniteFields
         bad.append("rho");
     }
     if (!isFiniteValue(cloud.pressure[i])) bad.append("p");
+    if (!isFiniteValue(cloud.smoothingLength[i])) bad.append("h");
     return bad;
 }
 
@@ -538,26 +539,38 @@ Foam::wordList Foam::sphRunChecks::nonFiniteFields
 Foam::label Foam::sphRunChecks::firstNonFinite
 (
     const sphCloud& cloud,
-    const label n
+    const label n,
+    label& nBad
 )
 {
     label firstBad = n;
-    #pragma omp parallel for schedule(static) reduction(min:firstBad)
+    label firstBadDensity = n;
+    label count = 0;
+    #pragma omp parallel for schedule(static) reduction(min:firstBad, firstBadDensity) reduction(+:count)
     for (label i = 0; i < n; ++i)
     {
+        const bool badDensity =
+            !isFiniteValue(cloud.density[i]) || !(cloud.density[i] > 0)
+         || !isFiniteValue(cloud.smoothingLength[i]);
         if
         (
-            !isFiniteValue(cloud.position[i])
+            badDensity
+         || !isFiniteValue(cloud.position[i])
          || !isFiniteValue(cloud.velocity[i])
          || !isFiniteValue(cloud.acceleration[i])
-         || !isFiniteValue(cloud.density[i]) || !(cloud.density[i] > 0)
          || !isFiniteValue(cloud.pressure[i])
         )
         {
             firstBad = min(firstBad, i);
+            ++count;
+        }
+        if (badDensity)
+        {
+            firstBadDensity = min(firstBadDensity, i);
         }
     }
-    return firstBad;
+    nBad = count;
+    return firstBadDensity < n ? firstBadDensity : firstBad;
 }
 
 
@@ -575,7 +588,8 @@ void Foam::sphRunChecks::checkStep
 
     // Non-finite values: the first particle with one, and what is wrong
     // with it
-    const label i = firstNonFinite(cloud, n);
+    label nBad = 0;
+    const label i = firstNonFinite(cloud, n, nBad);
     if (i < n)
     {
         const wordList bad(nonFiniteFields(cloud, i));
@@ -591,7 +605,23 @@ void Foam::sphRunChecks::checkStep
             << ", U " << cloud.velocity[i]
             << ", acceleration " << cloud.acceleration[i]
             << ", rho " << cloud.density[i]
-            << ", p " << cloud.pressure[i];
+            << ", p " << cloud.pressure[i]
+            << ", h " << cloud.smoothingLength[i]
+            << ", wall correction Gamma " << cloud.wallGamma[i];
+        if (nBad > 1)
+        {
+            os  << nl << "    (" << nBad << " particles have such values";
+            if
+            (
+                !isFiniteValue(cloud.density[i]) || !(cloud.density[i] > 0)
+             || !isFiniteValue(cloud.smoothingLength[i])
+            )
+            {
+                os  << "; this is the first whose density is, where it"
+                    << " began: the forces carry it to the neighbours";
+            }
+            os  << ")";
+        }
         faults.append({nonFinite_, os.str()});
     }
 

@@ -178,8 +178,16 @@ public:
             //- The first of the cloud's first n particles with a position,
             //- velocity, acceleration, density or pressure that is not
             //- finite, or a density not positive (n if none; a parallel
-            //- scan)
-            static label firstNonFinite(const sphCloud& cloud, const label n);
+            //- scan): the first whose density or h is such if there is one
+            //- (the density comes first in a step, and the forces carry a
+            //- bad one to the neighbours: that particle is where it began);
+            //- nBad, how many have such a value
+            static label firstNonFinite
+            (
+                const sphCloud& cloud,
+                const label n,
+                label& nBad
+            );
 
             //- Which of those of particle i are (position, U, acceleration,
             //- rho, p)

@@ -278,7 +278,8 @@ Foam::sphRelaxation::result Foam::sphRelaxation::relax
         // NaN or Inf (the floating-point traps are off): named, not written
         {
             const label nL = cloud.nLocal();
-            const label bad = sphRunChecks::firstNonFinite(cloud, nL);
+            label nBad = 0;
+            const label bad = sphRunChecks::firstNonFinite(cloud, nL, nBad);
             if (returnReduce(bad < nL, orOp<bool>()))
             {
                 if (bad < nL)

@@ -29,6 +29,22 @@ Foam::contactBarrier::contactBarrier
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+inline Foam::scalar Foam::contactBarrier::inverseOmega
+(
+    const scalar y,
+    const scalar r0
+) const
+{
+    if (y >= r0)
+    {
+        return GREAT;
+    }
+    // omega^2 = phi''(y) = K (2 r0^2/y^4 + 4 s r0/y^3)
+    const scalar s = r0/y - 1;
+    return 1/std::sqrt(K_*(2*r0*r0/(y*y*y*y) + 4*s*r0/(y*y*y)));
+}
+
+
 inline Foam::scalar Foam::contactBarrier::reach
 (
     const sphCloud& cloud,
@@ -117,24 +133,47 @@ Foam::scalar Foam::contactBarrier::timeScale
         const vector& v = cloud.velocity[i];
 
         // The particle's own CFL step bounds how far it goes in the step
-        // (the step is at most that): the barrier's stiffness at the
-        // deepest it can reach, so that a particle entering the barrier's
-        // range during the step is counted
+        // (the step is at most that)
         const scalar dtParticle =
             maxCo*cloud.smoothingLength[i]/max(cloud.soundSpeed[i] + mag(v), VSMALL);
         for (label c = first; c < last; ++c)
         {
-            const scalar approach = min(v & contacts.normal[c], scalar(0));
-            const scalar y =
-                distance(contacts.distance[c] + approach*dtParticle, r0);
-            if (y < r0)
+            const scalar closing = -min(v & contacts.normal[c], scalar(0));
+            const scalar y0 = contacts.distance[c];
+
+            // The stable step maxCo/omega at the depth a step dt reaches,
+            // so that a particle entering the barrier's range during the
+            // step is counted
+            auto stableStep = [&](const scalar step)
             {
-                // omega^2 = phi''(y) = K (2 r0^2/y^4 + 4 s r0/y^3)
-                const scalar s = r0/y - 1;
-                const scalar omega2 =
-                    K_*(2*r0*r0/(y*y*y*y) + 4*s*r0/(y*y*y));
-                dt = min(dt, 1/std::sqrt(omega2));
+                return maxCo*inverseOmega(distance(y0 - closing*step, r0), r0);
+            };
+
+            // The largest step that is stable at the depth it reaches: the
+            // root of stableStep(step) = step, stableStep falling with the
+            // step, bisected between the bound at the particle's CFL step
+            // (which holds) and that step.  (The bound at the CFL step
+            // alone collapses the step for a particle a little more than
+            // its CFL move from the barrier, there for as long as it takes
+            // to cross that gap at steps that move it almost nothing.)
+            scalar step = stableStep(dtParticle);
+            if (step < dtParticle && closing > 0)
+            {
+                scalar above = dtParticle;
+                for (label iter = 0; iter < 60 && above - step > 1e-3*step; ++iter)
+                {
+                    const scalar mid = 0.5*(step + above);
+                    if (stableStep(mid) >= mid)
+                    {
+                        step = mid;
+                    }
+                    else
+                    {
+                        above = mid;
+                    }
+                }
             }
+            dt = min(dt, step/maxCo);
         }
     }
     return dt;

@@ -71,6 +71,10 @@ class contactBarrier
             return max(y, 0.01*r0);
         }
 
+        //- 1/omega, omega^2 = phi''(y), at the (clamped) distance y of a
+        //- contact of reach r0 (GREAT beyond the reach)
+        inline scalar inverseOmega(const scalar y, const scalar r0) const;
+
 
 public:
 
@@ -115,8 +119,10 @@ public:
         ) const;
 
         //- 1/omega of the stiffest contact (GREAT without one), at the
-        //- deepest each particle can reach in a step of its own CFL limit
-        //- (maxCo h/(c + |v|)): the step is at most maxCo times this
+        //- depth each particle reaches in the step: the step is at most
+        //- maxCo times this, the largest step dt (up to the particle's own
+        //- CFL step maxCo h/(c + |v|)) with dt <= maxCo/omega at the
+        //- distance y - |v.n| dt it closes to
         scalar timeScale
         (
             const sphCloud& cloud,

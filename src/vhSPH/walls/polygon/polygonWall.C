@@ -319,6 +319,33 @@ void Foam::polygonWall::chainContacts
         {
             continue;
         }
+
+        // Nor does a vertex where the wall turns away from the fluid (a
+        // convex corner of the solid) count for a particle beside the
+        // other edge there: that edge's half-plane already holds the solid
+        // behind the vertex, and the two together took it twice (Gamma
+        // fell by the vertex's share as a particle crossed from the
+        // corner's region to the side's, to zero and below at a distance
+        // of h/16 from both)
+        const label prev = s > 0 ? s - 1 : (closed ? nEdges - 1 : -1);
+        auto convex = [&](const label into, const label outOf)
+        {
+            const vector eOut = points[(outOf + 1) % n] - points[outOf];
+            return (eOut & edgeNormals[into]) < 0;
+        };
+        auto beside = [&](const label other)
+        {
+            const scalar tOther = closestT(other);
+            return tOther > 0 && tOther < 1;
+        };
+        if
+        (
+            (t >= 1 && next >= 0 && convex(s, next) && beside(next))
+         || (t <= 0 && prev >= 0 && convex(prev, s) && beside(prev))
+        )
+        {
+            continue;
+        }
         const vector normal =
             dist > 1e-12*mag(e)
           ? (sign/dist)*(p - closest)
