@@ -1,8 +1,9 @@
 #!/bin/bash
 # Polygons: a polygon region fills exactly the lattice sites a box or a
-# half-plane test picks; a square polygon wall, and a polyline round three
-# sides of it with a plane for the fourth, give the same motion as the four
-# plane walls they stand for (a column collapsing in a square pond)
+# half-plane test picks; a square polygon wall, a polyline round three
+# sides of it with a plane for the fourth, and the mesh's one patch of four
+# sides (meshPatches) give the same motion as the four plane walls they
+# stand for (a column collapsing in a square pond)
 . "$(dirname "$0")/lib.sh" "$1"
 
 base="$runDir/base"
@@ -56,7 +57,22 @@ north { type plane; point (0 2.5 0); normal (0 -1 0); }" || exit 1
 caseFrom polylineWall "$fill" "
 tank  { type polyline; points ((-2.5 2.5 0) (-2.5 -2.5 0) (2.5 -2.5 0) (2.5 2.5 0)); fluid left; }
 north { type plane; point (0 2.5 0); normal (0 -1 0); }" || exit 1
-for c in polygonWall planeWalls polylineWall
+# the mesh's own sides as the walls: one patch of four planes, each a whole
+# plane wall (a mesh of the pond's size)
+m="$runDir/meshBox"
+rm -rf "$m"
+cp -r "$base" "$m"
+rm -f "$m"/log.*
+rectangleMesh "$m" -2.5 -2.5 2.5 2.5 50 50
+foamDictionary -entry functions -remove "$m/system/controlDict" > /dev/null   # (probes beyond the pond)
+foamDictionary -entry regions -set "$fill" "$m/system/sphSetParticlesDict" > /dev/null
+cat > "$m/constant/sphWalls" <<EOF
+FoamFile { version 2.0; format ascii; class dictionary; object sphWalls; }
+box { type meshPatches; patches (sides); }
+EOF
+(cd "$m" && runApplication blockMesh && runApplication sphSetParticles) || { fail "set-up of meshBox"; exit 1; }
+
+for c in polygonWall planeWalls polylineWall meshBox
 do
     (cd "$runDir/$c" && runApplication vhSPHFoam) || { fail "vhSPHFoam in $c"; exit 1; }
 done
@@ -103,6 +119,13 @@ xc = ccl["positions"][np.argsort(ccl["origId"])]
 diff = np.abs(xc - xb).max() if xc.shape == xb.shape else np.inf
 report("a polyline round three sides and a plane move the fluid as four plane walls do (t = %s, max difference / dx < 1e-6)" % tc,
        tc == tb and diff < 1e-7, "%.2e m" % diff)
+cm = Case(os.path.join(run, "meshBox"))
+tm = cm.times()[-1]
+cml = cm.cloud(tm, ["origId"])
+xm = cml["positions"][np.argsort(cml["origId"])]
+diff = np.abs(xm - xb).max() if xm.shape == xb.shape else np.inf
+report("a mesh patch of four sides (meshPatches) moves the fluid as four plane walls do (t = %s, max difference / dx < 1e-6)" % tm,
+       tm == tb and diff < 1e-7, "%.2e m" % diff)
 inside = np.all(np.abs(xa[:, :2]) < 2.5)
 report("no particle left the polygon", inside, "max |x|, |y| %.4f" % np.abs(xa[:, :2]).max())
 PY

@@ -1020,6 +1020,41 @@ pond { type circle; centre (0 0 0); radius 5; fluid inside; boundary particlez; 
 WALLS
 badRun "sphWalls (2-D): boundary particlez (misspelt)" sphSetParticles sphWalls "boundary particlez"
 
+# A mesh whose one wall patch holds several planes: each becomes a whole
+# plane wall, so the domain must be convex and the planes well apart
+newMistake "$b2e"; walls << 'WALLS'
+box { type meshPatches; patches (walls); }
+WALLS
+cat > "$c/system/blockMeshDict" << 'MESH'
+FoamFile { version 2.0; format ascii; class dictionary; object blockMeshDict; }
+scale 1;
+vertices ( (-5.2 -5.2 -0.05) (5.2 -5.2 -0.05) (7 -5.2 -0.05) (-5.2 0 -0.05) (5.2 0 -0.05) (7 0 -0.05) (-5.2 5.2 -0.05) (5.2 5.2 -0.05)
+           (-5.2 -5.2 0.05) (5.2 -5.2 0.05) (7 -5.2 0.05) (-5.2 0 0.05) (5.2 0 0.05) (7 0 0.05) (-5.2 5.2 0.05) (5.2 5.2 0.05) );
+blocks ( hex (0 1 4 3 8 9 12 11) (52 26 1) simpleGrading (1 1 1)
+         hex (1 2 5 4 9 10 13 12) (9 26 1) simpleGrading (1 1 1)
+         hex (3 4 7 6 11 12 15 14) (52 26 1) simpleGrading (1 1 1) );
+defaultPatch { name walls; type wall; }
+boundary ( frontAndBack { type empty; faces ((0 3 4 1) (8 9 12 11) (1 4 5 2) (9 10 13 12) (3 6 7 4) (11 12 15 14)); } );
+MESH
+(cd "$c" && blockMesh > log.blockMesh 2>&1)
+badRun "sphWalls (2-D): meshPatches on an L-shaped mesh's one wall patch (a plane cuts the mesh)" sphSetParticles sphWalls "'box'|box.*walls.*convex"
+
+newMistake "$b2e"; walls << 'WALLS'
+box { type meshPatches; patches (walls); }
+WALLS
+cat > "$c/system/blockMeshDict" << 'MESH'
+FoamFile { version 2.0; format ascii; class dictionary; object blockMeshDict; }
+scale 1;
+vertices ( (-5.2 -5.2 -0.05) (0 -5.2 -0.05) (5.2 -5.2 -0.05) (-5.2 5.2 -0.05) (0 6 -0.05) (5.2 5.2 -0.05)
+           (-5.2 -5.2 0.05) (0 -5.2 0.05) (5.2 -5.2 0.05) (-5.2 5.2 0.05) (0 6 0.05) (5.2 5.2 0.05) );
+blocks ( hex (0 1 4 3 6 7 10 9) (26 52 1) simpleGrading (1 1 1)
+         hex (1 2 5 4 7 8 11 10) (26 52 1) simpleGrading (1 1 1) );
+defaultPatch { name walls; type wall; }
+boundary ( frontAndBack { type empty; faces ((0 3 4 1) (6 7 10 9) (1 4 5 2) (7 8 11 10)); } );
+MESH
+(cd "$c" && blockMesh > log.blockMesh 2>&1)
+badRun "sphWalls (2-D): meshPatches on a wall patch with planes 17.5 degrees apart (a roof)" sphSetParticles sphWalls "'box'|box.*walls.*60"
+
 newMistake "$b1e"; setEntry "$setd" dx 1e-9
 badRun "sphSetParticlesDict: dx 1e-9 (more sites than the memory)" sphSetParticles sphSetParticlesDict "\bdx\b"
 

@@ -13,6 +13,7 @@
 #include "wallPolyPatch.H"
 #include "wordRes.H"
 #include "SubField.H"
+#include "unitConversion.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -91,9 +92,8 @@ Foam::meshPatchesWall::meshPatchesWall
             continue;       // between the processors of a parallel run
         }
 
-        // The plane of the patch's first face on the lowest rank that has
-        // faces of it (in parallel a rank may have none): every rank has
-        // every wall
+        // A patch without faces on any rank is left out (in parallel a
+        // rank may have none of a patch's faces: every rank has every wall)
         label first = pp.size() ? Pstream::myProcNo() : labelMax;
         reduce(first, minOp<label>());
         if (first == labelMax)
@@ -110,44 +110,152 @@ Foam::meshPatchesWall::meshPatchesWall
         }
         const vectorField nf(pp.faceNormals());
         const pointField cf(pp.faceCentres());
-        vector n0(Zero);
-        point c0(Zero);
-        if (first == Pstream::myProcNo())
+
+        // The patch's planes: its faces grouped by normal and offset (a
+        // box's one wall patch holds four), those of every rank in rank
+        // order, so that every rank has every plane in the same order
+        auto samePlane = [&](const vector& na, const point& ca, const vector& nb, const point& cb)
         {
-            n0 = nf[0];
-            c0 = cf[0];
+            return mag(na - nb) <= 1e-6 && mag((cb - ca) & na) <= 1e-8*span;
+        };
+        List<DynamicList<vector>> normals(Pstream::nProcs());
+        List<DynamicList<point>> origins(Pstream::nProcs());
+        {
+            DynamicList<vector>& myN = normals[Pstream::myProcNo()];
+            DynamicList<point>& myC = origins[Pstream::myProcNo()];
+            forAll(nf, facei)
+            {
+                bool known = false;
+                forAll(myN, k)
+                {
+                    if (samePlane(myN[k], myC[k], nf[facei], cf[facei]))
+                    {
+                        known = true;
+                        break;
+                    }
+                }
+                if (!known)
+                {
+                    myN.append(nf[facei]);
+                    myC.append(cf[facei]);
+                }
+            }
         }
-        reduce(n0, sumOp<vector>());
-        reduce(c0, sumOp<vector>());
-        forAll(nf, facei)
+        Pstream::gatherList(normals);
+        Pstream::scatterList(normals);
+        Pstream::gatherList(origins);
+        Pstream::scatterList(origins);
+        DynamicList<vector> planeN;
+        DynamicList<point> planeC;
+        forAll(normals, proci)
         {
-            if
-            (
-                mag(nf[facei] - n0) > 1e-6
-             || mag((cf[facei] - c0) & n0) > 1e-8*span
-            )
+            forAll(normals[proci], k)
+            {
+                bool known = false;
+                forAll(planeN, j)
+                {
+                    if (samePlane(planeN[j], planeC[j], normals[proci][k], origins[proci][k]))
+                    {
+                        known = true;
+                        break;
+                    }
+                }
+                if (!known)
+                {
+                    planeN.append(normals[proci][k]);
+                    planeC.append(origins[proci][k]);
+                }
+            }
+        }
+
+        // Each plane is a whole plane wall: exact only where the domain lies
+        // on the fluid's side of every one of them (a box; an L-shaped
+        // domain's planes would cut its other arm)
+        if (planeN.size() > 1)
+        {
+            const pointField& meshPoints = meshPtr->points();
+            label cut = -1;
+            point where(Zero);
+            forAll(planeN, j)
+            {
+                forAll(meshPoints, pointi)
+                {
+                    if (((meshPoints[pointi] - planeC[j]) & planeN[j]) > 1e-8*span)
+                    {
+                        cut = j;
+                        where = meshPoints[pointi];
+                        break;
+                    }
+                }
+                if (cut >= 0) break;
+            }
+            if (returnReduce(cut >= 0, orOp<bool>()))
+            {
+                // (the lowest rank that found one says which)
+                label rank = cut >= 0 ? Pstream::myProcNo() : labelMax;
+                reduce(rank, minOp<label>());
+                if (rank != Pstream::myProcNo())
+                {
+                    cut = -1;
+                    where = Zero;
+                }
+                reduce(cut, maxOp<label>());
+                reduce(where, sumOp<vector>());
+                FatalIOErrorInFunction(dict)
+                    << "Wall " << name << ": patch " << pp.name()
+                    << " is not planar, and the plane of its faces with normal "
+                    << planeN[cut] << " through " << planeC[cut] << " cuts the"
+                    << " mesh (its point " << where << " lies behind it): the"
+                    << " domain is not convex, and a meshPatches wall takes each"
+                    << " plane of a patch as a whole plane; describe the walls"
+                    << " with polygon or polyline walls" << nl
+                    << exit(FatalIOError);
+            }
+        }
+
+        // Planes at less than 60 degrees to each other (the facets of a
+        // curved patch) would overlap: their corrections superpose, and a
+        // particle near two nearly parallel ones would count the wall twice
+        forAll(planeN, j)
+        {
+            for (label k = 0; k < j; ++k)
+            {
+                if ((planeN[j] & planeN[k]) > 0.5)
+                {
+                    FatalIOErrorInFunction(dict)
+                        << "Wall " << name << ": patch " << pp.name()
+                        << " is not planar, and two of its planes, normals "
+                        << planeN[k] << " and " << planeN[j] << ", meet at "
+                        << radToDeg(std::acos(min(planeN[j] & planeN[k], scalar(1))))
+                        << " degrees, less than 60 (a curved patch?): their"
+                        << " corrections would overlap; describe it with"
+                        << " circle, polygon or polyline walls" << nl
+                        << exit(FatalIOError);
+                }
+            }
+        }
+
+        forAll(planeN, j)
+        {
+            // Face normals point out of the domain: the fluid is on the
+            // other side
+            const vector inward(project(-planeN[j]));
+            if (mag(inward) < 1e-6)
             {
                 FatalIOErrorInFunction(dict)
                     << "Wall " << name << ": patch " << pp.name()
-                    << " is not planar (face " << facei << " normal "
-                    << nf[facei] << " against " << n0 << ");"
-                    << " describe it with plane, circle or polygon walls"
-                    << nl << exit(FatalIOError);
+                    << " is normal to a direction without motion (an empty or"
+                    << " front/back patch?)" << nl << exit(FatalIOError);
             }
+            planes_.append
+            (
+                new planeWall
+                (
+                    planeN.size() > 1 ? word(pp.name() + "_" + Foam::name(j)) : pp.name(),
+                    planeC[j], inward/mag(inward), dim
+                )
+            );
         }
-        // Face normals point out of the domain: the fluid is on the other side
-        const vector inward(project(-n0));
-        if (mag(inward) < 1e-6)
-        {
-            FatalIOErrorInFunction(dict)
-                << "Wall " << name << ": patch " << pp.name()
-                << " is normal to a direction without motion (an empty or"
-                << " front/back patch?)" << nl << exit(FatalIOError);
-        }
-        planes_.append
-        (
-            new planeWall(pp.name(), c0, inward/mag(inward), dim)
-        );
     }
 }
 

@@ -7,9 +7,12 @@ Class
     Foam::meshPatchesWall
 
 Description
-    Walls from the patches of the background mesh: each selected patch must
-    be planar and becomes a plane wall through its faces, with the normal
-    into the domain.
+    Walls from the patches of the background mesh: each plane of a selected
+    patch's faces becomes a plane wall, with the normal into the domain (a
+    box's one wall patch, four plane walls).  A patch of several planes is
+    refused where the domain is not convex (a whole plane would cut the
+    mesh) or where two of its planes meet at less than 60 degrees (the
+    facets of a curved patch, whose corrections would overlap).
     \verbatim
         sides
         {
