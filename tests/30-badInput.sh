@@ -1055,6 +1055,19 @@ MESH
 (cd "$c" && blockMesh > log.blockMesh 2>&1)
 badRun "sphWalls (2-D): meshPatches on a wall patch with planes 17.5 degrees apart (a roof)" sphSetParticles sphWalls "'box'|box.*walls.*60"
 
+# The relaxation has no open boundaries: water relaxed without a wall runs
+# out of the mesh (named as the relaxation's doing, not the region's)
+newMistake "$b2e"; walls << 'WALLS'
+WALLS
+setEntry "$setd" relaxation "{ time 3; }"
+badRun "sphSetParticlesDict (2-D): relaxation of a pond without its wall (the water runs out of the mesh)" sphSetParticles sphSetParticlesDict "relaxation.*ran out.*walls"
+
+newMistake "$b2e"; walls << 'WALLS'
+WALLS
+setEntry "$setd" relaxation "{ time 3; }"
+setEntry "$props" openBoundaries "{ out { type outflow; start (5.1 -5 0); end (5.1 5 0); flowDirection (1 0 0); } }"
+badRun "sphSetParticlesDict (2-D): relaxation across an open boundary (the water runs out of the mesh)" sphSetParticles sphSetParticlesDict "relaxation.*ran out.*open boundaries \\(out of.*mirror"
+
 newMistake "$b1e"; setEntry "$setd" dx 1e-9
 badRun "sphSetParticlesDict: dx 1e-9 (more sites than the memory)" sphSetParticles sphSetParticlesDict "\bdx\b"
 
