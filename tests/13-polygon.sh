@@ -129,3 +129,58 @@ report("a mesh patch of four sides (meshPatches) moves the fluid as four plane w
 inside = np.all(np.abs(xa[:, :2]) < 2.5)
 report("no particle left the polygon", inside, "max |x|, |y| %.4f" % np.abs(xa[:, :2]).max())
 PY
+
+# A dam break round a building: a quadrilateral polygon (fluid outside, gamma)
+# in a channel whose walls are the mesh's one patch (meshPatches).  The run
+# must reach its end (the contact barrier's old step bound collapsed the
+# step to 3e-7 s at 0.27 s as the front reached the building), no particle
+# may be inside the building at a write, and the energy budget (riemann
+# dissipation and Manning friction counted) must close to 1e-3
+b="$runDir/building"
+rm -rf "$b"
+newCase shallowWater/valleyFlood "$b"
+rm -rf "$b/0"
+cat > "$b/system/blockMeshDict" <<'EOF'
+FoamFile { version 2.0; format ascii; class dictionary; object blockMeshDict; }
+scale 1;
+vertices ((0 0 -0.05) (6 0 -0.05) (6 2 -0.05) (0 2 -0.05) (0 0 0.05) (6 0 0.05) (6 2 0.05) (0 2 0.05));
+blocks (hex (0 1 2 3 4 5 6 7) (60 20 1) simpleGrading (1 1 1));
+defaultPatch { name walls; type wall; }
+boundary ( frontAndBack { type empty; faces ((0 3 2 1) (4 5 6 7)); } );
+EOF
+cat > "$b/constant/sphWalls" <<'EOF'
+FoamFile { version 2.0; format ascii; class dictionary; object sphWalls; }
+box { type meshPatches; patches (walls); }
+building { type polygon; points ((3 0.8 0) (3.4 0.6 0) (3.6 1.0 0) (3.2 1.2 0)); fluid outside; }
+EOF
+cat > "$b/system/sphSetParticlesDict" <<'EOF'
+FoamFile { version 2.0; format ascii; class dictionary; object sphSetParticlesDict; }
+lattice square; dx 0.04; massFrom latticeSum;
+regions { reservoir { type box; min (0 0 0); max (2 2 0); depth 0.4; U (0 0 0); } }
+EOF
+foamDictionary -entry openBoundaries -remove "$b/constant/sphProperties" > /dev/null
+setEntry "$b/constant/sphProperties" bed "{ type flat; }"
+setEntry "$b/constant/sphProperties" friction "{ type manning; n 0.01; }"
+setEntry "$b/system/controlDict" endTime 1.5
+setEntry "$b/system/controlDict" writeInterval 0.25
+foamDictionary -entry functions -remove "$b/system/controlDict" > /dev/null
+if solve "$b"
+then
+    PYTHONPATH="$VHSPH_TOP/tutorials/shallowWater/scripts" /usr/bin/python3 - "$b" <<'PY'
+import re, sys
+import numpy as np
+from matplotlib.path import Path
+from vhsphcase import Case
+case = sys.argv[1]
+c = Case(case)
+building = Path([(3, 0.8), (3.4, 0.6), (3.6, 1.0), (3.2, 1.2)])
+inside = max(int(building.contains_points(c.cloud(t)["positions"][:, :2]).sum()) for t in c.times())
+reached = max(c.cloud(c.times()[-1])["positions"][:, 0])
+print("%s 13-polygon: a dam break round a polygon building reaches its end, %s s, no particle inside the building at any write (%d), the front past it (largest x %.2f m)"
+      % ("PASS" if inside == 0 and reached > 3.6 and c.times()[-1] == "1.5" else "FAIL", c.times()[-1], inside, reached))
+changes = [abs(float(m)) for m in re.findall(r"energy \+ dissipated\s+\S+ \(relative change (\S+)\)", open(case + "/log.vhSPHFoam").read())]
+worst = max(changes) if changes else float("inf")
+print("%s 13-polygon: its energy budget (riemann dissipation and friction counted) closes to 1e-3 (%.2e at worst over the writes)"
+      % ("PASS" if worst < 1e-3 else "FAIL", worst))
+PY
+fi
