@@ -81,25 +81,6 @@ then
 fi
 
 # 3. Two ranks -----------------------------------------------------------------
-# same SERIAL PARALLEL TIME: 'equal' when every particle (by origId) has the
-# serial exactPositions, U and rho bit for bit
-same()
-{
-    VHSPH_TOP="$VHSPH_TOP" /usr/bin/python3 - "$@" <<'PY'
-import glob, os, sys
-import numpy as np
-sys.path.insert(0, os.path.join(os.environ["VHSPH_TOP"], "tutorials", "shallowWater", "scripts"))
-import vhsphcase
-F = ["origId", "exactPositions", "U", "rho"]
-s, p, t = sys.argv[1:4]
-a = vhsphcase.Case(s).cloud(t, F)
-parts = [vhsphcase.Case(d, "water").cloud(t, F) for d in sorted(glob.glob(p + "/processor*"))]
-b = {k: np.concatenate([q[k].reshape(len(q["origId"]), -1) for q in parts if len(q["origId"])]) for k in F}
-ia, ib = np.argsort(a["origId"]), np.argsort(b["origId"].ravel())
-ok = len(ia) == len(ib) and all(np.array_equal(a[k].reshape(len(ia), -1)[ia], b[k][ib]) for k in F)
-print("equal" if ok else "differ", len(ia), len(ib))
-PY
-}
 s="$runDir/dx0.04"
 for prec in 17 10
 do
@@ -113,7 +94,7 @@ do
         || { fail "2-rank run (see $p/log.*)"; continue; }
     if [ $prec = 17 ]
     then
-        read -r verdict ns np <<< "$(same "$s" "$p" 20)"
+        read -r verdict ns np <<< "$(sameAsSerial "$s" "$p" 20)"
         [ "$verdict" = equal ] && pass "2 ranks at t = 20 s: the $np particles the serial ones bit for bit" \
             || fail "2 ranks at t = 20 s: $verdict from the serial ($ns / $np particles)"
     else

@@ -55,6 +55,24 @@ setEntry()
         && mv -f "$tmp" "$1" || { rm -f "$tmp"; return 1; }
 }
 
+# sameAsSerial SERIAL PARALLEL TIME: "equal NS NP" when every particle of
+# the parallel run's processor directories (by origId) has the serial run's
+# position (exactPositions), U and rho bit for bit, else "differ NS NP"
+# (tests/scripts/compareClouds.py: every difference exactly 0)
+sameAsSerial()
+{
+    local ns np dup missing dx du drho mass
+    read -r ns np dup missing dx du drho mass \
+        <<< "$(/usr/bin/python3 "$VHSPH_TOP/tests/scripts/compareClouds.py" "$1" "$2" "$3")"
+    if [ -n "$ns" ] && [ "$ns" = "$np" ] && [ "$dup" = 0 ] && [ "$missing" = 0 ] \
+        && [ "$dx" = 0.000e+00 ] && [ "$du" = 0.000e+00 ] && [ "$drho" = 0.000e+00 ]
+    then
+        echo "equal $ns $np"
+    else
+        echo "differ ${ns:-0} ${np:-0}"
+    fi
+}
+
 # rectangleMesh DIR XMIN YMIN XMAX YMAX NX NY: a 2-D background mesh (one
 # cell thick in z, -0.05 to 0.05) in DIR/system/blockMeshDict, its four
 # sides one patch 'sides' and frontAndBack empty

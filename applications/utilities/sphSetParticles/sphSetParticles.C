@@ -204,8 +204,14 @@ int main(int argc, char *argv[])
 
     // Relaxed to an equilibrium of the run's model, then the regions'
     // velocities
+    pointField sites;          // by id: where each particle was before
     if (relaxation)
     {
+        sites.setSize(cloud.size());
+        forAll(cloud.id, i)
+        {
+            sites[cloud.id[i]] = cloud.position[i];
+        }
         sphModel& m = modelPtr.ref();
         m.cloud() = cloud;
         const scalar massBefore = gSum(cloud.mass);
@@ -245,55 +251,25 @@ int main(int argc, char *argv[])
         // (stored in another order: the ids are the site indices)
         cloud = m.cloud();
         filled.setVelocities(cloud, regions);
-
-        // Water that ran out of the mesh while it was relaxed (the model
-        // of the set-up has no domain: the relaxation does not stop it),
-        // before the regions are blamed for it below
-        const boundBox& bb = mesh.bounds();
-        forAll(cloud.position, i)
-        {
-            const point& p = cloud.position[i];
-            if (std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()) && !bb.contains(p))
-            {
-                const dictionary& props = input.properties();
-                wordList open;
-                if (props.found("openBoundaries", keyType::LITERAL))
-                {
-                    open = props.subDict("openBoundaries").toc();
-                }
-                FatalIOErrorInFunction(setDict.subDict("relaxation"))
-                    << "The relaxation moved particle " << cloud.id[i]
-                    << " (origId) to " << cloud.position[i] << ", outside the"
-                    << " background mesh (bounds " << bb << "): the water ran"
-                    << " out of the domain while it was relaxed.";
-                if (open.size())
-                {
-                    FatalIOError
-                        << " The relaxation has no open boundaries ("
-                        << sphDict::joinWords(open).c_str()
-                        << " of " << props.name() << "): across them the water"
-                        << " runs out as onto a dry bed. For the set-up, stand"
-                        << " a mirror plane in for each (a plane wall with"
-                        << " 'boundary mirror;' along it in constant/sphWalls,"
-                        << " as tutorials/shallowWater/okushiri/Allrun does in"
-                        << " its relax/ copy), or relax without them";
-                }
-                else
-                {
-                    FatalIOError
-                        << " Close the domain with walls where the water"
-                        << " reaches its edge, or enlarge the mesh";
-                }
-                FatalIOError << nl << exit(FatalIOError);
-            }
-        }
     }
 
     // Finite (the traps are off), and inside the mesh
     sphSetupChecks::checkFinite(cloud);
+    // (a particle outside it after a relaxation: the relaxation's doing,
+    // its site being inside; it has no open boundaries)
+    wordList openBoundaries;
+    if (input.properties().found("openBoundaries", keyType::LITERAL))
+    {
+        openBoundaries = input.properties().subDict("openBoundaries").toc();
+    }
     const labelList cells
     (
-        sphSetupChecks::cellsInMesh(mesh, cloud, filled, regions, regionsDict)
+        sphSetupChecks::cellsInMesh
+        (
+            mesh, cloud, filled, regions, regionsDict,
+            relaxation ? &setDict.subDict("relaxation") : nullptr, sites,
+            openBoundaries, input.properties().name()
+        )
     );
 
     // The log: the lattice, the masses and each region's particles

@@ -90,15 +90,10 @@ def main():
     account = float(out[5])
     fig["account (fluid - start - in + out)/(start + in)"] = (account, 1e-13)
 
-    ok = True
     print("channelFlood (%s, last write %s s):" % (case, last))
-    for name, (v, bar) in fig.items():
-        good = bool(v <= bar)
-        ok = ok and good
-        print("    %-66s %.3e  (bar %g)  %s" % (name, v, bar, "PASS" if good else "FAIL"))
+    ok = vhsphcase.report_bars(fig, 66)
     with open(os.path.join(case, "validation.json"), "w") as f:
-        json.dump({"figures": {k: float(v) for k, (v, b) in fig.items()},
-                   "bars": {k: b for k, (v, b) in fig.items()}, "passed": bool(ok)}, f, indent=2)
+        json.dump({**vhsphcase.bars_json(fig), "passed": ok}, f, indent=2)
     if a.plots:
         import matplotlib
         matplotlib.use("Agg")

@@ -236,3 +236,21 @@ def report_checks(name, checks, fmt="%.3e"):
     for text, ok, value in checks:
         print(("%s %s: %s (" + fmt + ")") % ("PASS" if ok else "FAIL", name, text, value))
     return 0 if all(ok for _, ok, _ in checks) else 1
+
+
+def report_bars(figures, width=66):
+    """Print each figure of {description: (value, bar)} against its bar
+    (PASS when value <= bar); return whether all pass."""
+    ok = True
+    for name, (v, bar) in figures.items():
+        good = bool(v <= bar)
+        ok = ok and good
+        print(("    %-" + str(width) + "s %.3e  (bar %g)  %s") % (name, v, bar, "PASS" if good else "FAIL"))
+    return ok
+
+
+def bars_json(figures):
+    """The "figures" and "bars" entries of a validation.json for
+    {description: (value, bar)}"""
+    return {"figures": {k: float(v) for k, (v, b) in figures.items()},
+            "bars": {k: b for k, (v, b) in figures.items()}}

@@ -132,18 +132,12 @@ def main():
     # (the log gives start, in and out to 10 digits: 1e-9 is its precision)
     fig["account (fluid - start - in + out)/(start + in), every write"] = (worst, 1e-9)
 
-    ok = True
     print("valleyFlood (%s, last write %s s):" % (case, last))
-    for name, (v, bar) in fig.items():
-        good = bool(v <= bar)
-        ok = ok and good
-        print("    %-72s %.3e  (bar %g)  %s" % (name, v, bar, "PASS" if good else "FAIL"))
+    ok = vhsphcase.report_bars(fig, 72)
     for name, v in info.items():
         print("    %-72s %.4f" % (name, v))
     with open(os.path.join(case, "validation.json"), "w") as f:
-        json.dump({"figures": {k: float(v) for k, (v, b) in fig.items()},
-                   "bars": {k: b for k, (v, b) in fig.items()},
-                   "information": info, "passed": bool(ok)}, f, indent=2)
+        json.dump({**vhsphcase.bars_json(fig), "information": info, "passed": ok}, f, indent=2)
     if a.plots:
         import matplotlib
         matplotlib.use("Agg")
@@ -157,11 +151,9 @@ def main():
         ax.set_ylabel("depth [m]")
         ax.set_title("the valley's cross-section")
         ax.legend(fontsize=8)
-        for k, (x, lbl) in enumerate(((5, "x = 5 m"), (9, "x = 9 m"))):
-            p = vhsphcase.read_probes(case, "gauges", "depth")
-            if p is not None:
-                tp, vals = p
-                bx.plot(tp, np.asarray(vals)[:, k], lw=1, label="SPH, " + lbl)
+        tp, vals = vhsphcase.read_probes(case, "gauges", "depth")
+        for k, lbl in enumerate(("x = 5 m", "x = 9 m")):
+            bx.plot(tp, np.asarray(vals)[:, k], lw=1, label="SPH, " + lbl)
         bx.axhline(d0, color="k", lw=0.8, ls="--", label="exact uniform flow")
         bx.set_xlabel("t [s]")
         bx.set_ylabel("depth on the axis [m]")

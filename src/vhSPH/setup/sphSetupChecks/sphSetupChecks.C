@@ -169,10 +169,15 @@ Foam::labelList Foam::sphSetupChecks::cellsInMesh
     const sphCloud& cloud,
     const filledSites& filled,
     const PtrList<sphRegion>& regions,
-    const dictionary& regionsDict
+    const dictionary& regionsDict,
+    const dictionary* relaxationDict,
+    const pointField& sites,
+    const wordList& openBoundaries,
+    const fileName& propertiesName
 )
 {
-    labelList cells(sphCellLocator(mesh).findCells(cloud.position));
+    const sphCellLocator locator(mesh);
+    labelList cells(locator.findCells(cloud.position));
     forAll(cells, i)
     {
         if (cells[i] < 0 && cloud.wallOf[i] >= 0)
@@ -183,6 +188,40 @@ Foam::labelList Foam::sphSetupChecks::cellsInMesh
                 << cloud.position[i] << ", is outside the background mesh"
                 << " (bounds " << mesh.bounds() << ")" << nl
                 << exit(FatalError);
+        }
+        if
+        (
+            cells[i] < 0 && relaxationDict
+         && cloud.id[i] < sites.size()
+         && locator.findCells(pointField(1, sites[cloud.id[i]]))[0] >= 0
+        )
+        {
+            // The water ran out of the mesh while it was relaxed (the
+            // set-up's model has no domain: the relaxation does not stop it)
+            FatalIOErrorInFunction(*relaxationDict)
+                << "The relaxation moved particle " << cloud.id[i]
+                << " (origId) to " << cloud.position[i] << ", outside the"
+                << " background mesh (bounds " << mesh.bounds() << "): the"
+                << " water ran out of the domain while it was relaxed.";
+            if (openBoundaries.size())
+            {
+                FatalIOError
+                    << " The relaxation has no open boundaries ("
+                    << sphDict::joinWords(openBoundaries).c_str()
+                    << " of " << propertiesName << "): across them the water"
+                    << " runs out as onto a dry bed. For the set-up, stand"
+                    << " a mirror plane in for each (a plane wall with"
+                    << " 'boundary mirror;' along it in constant/sphWalls,"
+                    << " as tutorials/shallowWater/okushiri/Allrun does in"
+                    << " its relax/ copy), or relax without them";
+            }
+            else
+            {
+                FatalIOError
+                    << " Close the domain with walls where the water"
+                    << " reaches its edge, or enlarge the mesh";
+            }
+            FatalIOError << nl << exit(FatalIOError);
         }
         if (cells[i] < 0)
         {

@@ -95,14 +95,22 @@ public:
         static void checkFinite(const sphCloud& cloud);
 
         //- The mesh cell of each particle; FatalIOError on the region of a
-        //- particle outside the mesh
+        //- particle outside the mesh, or, after a relaxation (its
+        //- dictionary, else nullptr) and the particle's site before it
+        //- (sites, by id) inside the mesh, on the relaxation, naming the
+        //- open boundaries it does not have (openBoundaries, of the file
+        //- propertiesName)
         static labelList cellsInMesh
         (
             const fvMesh& mesh,
             const sphCloud& cloud,
             const filledSites& filled,
             const PtrList<sphRegion>& regions,
-            const dictionary& regionsDict
+            const dictionary& regionsDict,
+            const dictionary* relaxationDict,
+            const pointField& sites,
+            const wordList& openBoundaries,
+            const fileName& propertiesName
         );
 };
 

@@ -114,32 +114,37 @@ Foam::meshPatchesWall::meshPatchesWall
         // The patch's planes: its faces grouped by normal and offset (a
         // box's one wall patch holds four), those of every rank in rank
         // order, so that every rank has every plane in the same order
-        auto samePlane = [&](const vector& na, const point& ca, const vector& nb, const point& cb)
+        auto addPlane = [&]
+        (
+            DynamicList<vector>& normals,
+            DynamicList<point>& origins,
+            const vector& n,
+            const point& c
+        )
         {
-            return mag(na - nb) <= 1e-6 && mag((cb - ca) & na) <= 1e-8*span;
+            forAll(normals, k)
+            {
+                if
+                (
+                    mag(normals[k] - n) <= 1e-6
+                 && mag((c - origins[k]) & normals[k]) <= 1e-8*span
+                )
+                {
+                    return;
+                }
+            }
+            normals.append(n);
+            origins.append(c);
         };
         List<DynamicList<vector>> normals(Pstream::nProcs());
         List<DynamicList<point>> origins(Pstream::nProcs());
+        forAll(nf, facei)
         {
-            DynamicList<vector>& myN = normals[Pstream::myProcNo()];
-            DynamicList<point>& myC = origins[Pstream::myProcNo()];
-            forAll(nf, facei)
-            {
-                bool known = false;
-                forAll(myN, k)
-                {
-                    if (samePlane(myN[k], myC[k], nf[facei], cf[facei]))
-                    {
-                        known = true;
-                        break;
-                    }
-                }
-                if (!known)
-                {
-                    myN.append(nf[facei]);
-                    myC.append(cf[facei]);
-                }
-            }
+            addPlane
+            (
+                normals[Pstream::myProcNo()], origins[Pstream::myProcNo()],
+                nf[facei], cf[facei]
+            );
         }
         Pstream::gatherList(normals);
         Pstream::scatterList(normals);
@@ -151,20 +156,7 @@ Foam::meshPatchesWall::meshPatchesWall
         {
             forAll(normals[proci], k)
             {
-                bool known = false;
-                forAll(planeN, j)
-                {
-                    if (samePlane(planeN[j], planeC[j], normals[proci][k], origins[proci][k]))
-                    {
-                        known = true;
-                        break;
-                    }
-                }
-                if (!known)
-                {
-                    planeN.append(normals[proci][k]);
-                    planeC.append(origins[proci][k]);
-                }
+                addPlane(planeN, planeC, normals[proci][k], origins[proci][k]);
             }
         }
 
